@@ -21,6 +21,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::size_t kMaxAxisValues = 10000;
+constexpr double kMaxRuns = 10000;  // a grid's product: more runs than anyone can afford, and expand_sweep's memory
 
 std::string run_id_text(const std::string& literal_or_text) {
   std::string out;
@@ -87,6 +88,15 @@ class SweepParser {
                                      "relative to the sweep file)"});
     if (axes_.empty() && !grid_had_errors_)
       errors_.push_back({0, label_ + ": grid: empty grid (expected at least one \"section.key\" = [values] in [grid])"});
+    double runs = 1;
+    std::string sizes;
+    for (const auto& [line, axis] : axes_) {
+      runs *= static_cast<double>(axis.values.size());
+      sizes += (sizes.empty() ? "" : " x ") + std::to_string(axis.values.size());
+    }
+    if (runs > kMaxRuns)
+      errors_.push_back({0, label_ + ": grid: " + sizes + " = " + shortest_number(runs) + " runs (expected at most " +
+                                std::to_string(static_cast<int>(kMaxRuns)) + " runs in a sweep)"});
     return finish();
   }
 
@@ -251,13 +261,12 @@ class SweepParser {
                            "belongs in [set])");
       ok = false;
     }
+    std::set<std::string> seen;
     for (std::size_t i = 0; ok && i < axis.values.size(); ++i)
-      for (std::size_t j = 0; j < i; ++j)
-        if (axis.values[i] == axis.values[j]) {
-          error(line, key, "the value " + axis.values[i] + " is listed twice (expected distinct values)");
-          ok = false;
-          break;
-        }
+      if (!seen.insert(axis.values[i]).second) {
+        error(line, key, "the value " + axis.values[i] + " is listed twice (expected distinct values)");
+        ok = false;
+      }
     if (ok)
       axes_.push_back({line, std::move(axis)});
     else
