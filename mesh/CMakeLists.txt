@@ -15,10 +15,13 @@ add_library(rw_mesh
   rail_profile.cpp
   skin_triangle.cpp
   rail_section_mesh.cpp
+  section_levels.cpp
   section_mesh.cpp
   slab_part.cpp
   spline.cpp
   surfaces.cpp
+  swept_part.cpp
+  sweep_levels.cpp
   weld_shape.cpp
   wheel_part.cpp
   wheel_profile.cpp

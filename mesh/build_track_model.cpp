@@ -11,18 +11,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace rw::mesh {
 namespace {
-
-// Stable permutation sorting items by key: order[new] = old.
-std::vector<Index> sort_order(const std::vector<double>& key) {
-  std::vector<Index> order(key.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) { return key[a] < key[b]; });
-  return order;
-}
 
 struct Joined {
   TrackModelMesh mesh;
@@ -33,43 +24,33 @@ struct Joined {
 Joined join_parts(const std::vector<const PartMesh*>& parts) {
   Joined j;
   TrackModelMesh& m = j.mesh;
-  // Nodes: part after part, each in sweep order.
+  // Nodes: part after part, each in its own (sweep-local) order.
   for (const PartMesh* pm : parts) {
-    const std::vector<Index> order = sort_order(pm->node_key);
-    std::vector<Index> map(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) {
-      map[order[k]] = static_cast<Index>(m.x.size());
-      m.x.push_back(pm->x[order[k]]);
-      m.y.push_back(pm->y[order[k]]);
-      m.z.push_back(pm->z[order[k]]);
+    std::vector<Index> map(pm->x.size());
+    for (std::size_t k = 0; k < map.size(); ++k) {
+      map[k] = static_cast<Index>(m.x.size());
+      m.x.push_back(pm->x[k]);
+      m.y.push_back(pm->y[k]);
+      m.z.push_back(pm->z[k]);
     }
     j.node_map.push_back(std::move(map));
   }
-  // Elements: material after material, each in sweep order.
+  // Elements: material after material, each in the parts' own order.
   j.element_map.resize(parts.size());
   for (std::size_t p = 0; p < parts.size(); ++p) j.element_map[p].assign(parts[p]->part.size(), -1);
   for (Index mat = 0; mat < static_cast<Index>(m.material_names.size()); ++mat) {
-    struct Item {
-      double key;
-      std::size_t part;
-      Index local;
-    };
-    std::vector<Item> items;
+    const Index begin = static_cast<Index>(m.part.size());
     for (std::size_t p = 0; p < parts.size(); ++p) {
-      for (std::size_t e = 0; e < parts[p]->material.size(); ++e) {
-        if (parts[p]->material[e] == mat) items.push_back({parts[p]->element_key[e], p, static_cast<Index>(e)});
+      const PartMesh& pm = *parts[p];
+      for (std::size_t e = 0; e < pm.material.size(); ++e) {
+        if (pm.material[e] != mat) continue;
+        j.element_map[p][e] = static_cast<Index>(m.part.size());
+        for (int c = 0; c < 8; ++c) m.hex.push_back(j.node_map[p][pm.hex[8 * e + c]]);
+        m.part.push_back(pm.part[e]);
+        m.material.push_back(mat);
       }
     }
-    std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.key < b.key; });
-    const Index begin = static_cast<Index>(m.part.size());
-    for (const Item& it : items) {
-      const PartMesh& pm = *parts[it.part];
-      j.element_map[it.part][it.local] = static_cast<Index>(m.part.size());
-      for (int c = 0; c < 8; ++c) m.hex.push_back(j.node_map[it.part][pm.hex[8 * static_cast<std::size_t>(it.local) + c]]);
-      m.part.push_back(pm.part[it.local]);
-      m.material.push_back(mat);
-    }
-    if (!items.empty()) m.blocks.push_back({mat, begin, static_cast<Index>(m.part.size())});
+    if (static_cast<Index>(m.part.size()) > begin) m.blocks.push_back({mat, begin, static_cast<Index>(m.part.size())});
   }
   // Named faces (outward) and node sets.
   for (std::size_t p = 0; p < parts.size(); ++p) {
@@ -152,12 +133,13 @@ TrackModelMesh build_track_model_mesh(const TrackModelParams& p) {
   wp.path_arc_end = wheel.path_arc_end;
   wp.slope_matched = pl.slope_matched;
   wp.circumferential_cells = wheel.circumferential_cells;
-  wp.transition_rows = wheel.transition_rows;
+  wp.transition_rows = wheel.transition_levels;
 
   check_element_quality(m);
   MeshQuality& q = m.quality;
-  for (std::size_t k = 1; k + 1 < rail.layers.size(); ++k) {
-    const double a = rail.layers[k] - rail.layers[k - 1], b = rail.layers[k + 1] - rail.layers[k];
+  const std::vector<double>& layers = rail.levels.level[0].s;
+  for (std::size_t k = 1; k + 1 < layers.size(); ++k) {
+    const double a = layers[k] - layers[k - 1], b = layers[k + 1] - layers[k];
     q.max_neighbour_ratio_x = std::max(q.max_neighbour_ratio_x, std::max(a / b, b / a));
   }
   const double bw = p.mesh.fine_band_half_width_m;

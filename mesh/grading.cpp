@@ -1,7 +1,10 @@
 #include "mesh/grading.hpp"
 
+#include "mesh/mesh_error.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace rw::mesh {
 
@@ -133,6 +136,93 @@ int column_cell_count(double length, double first, int n_const, double ratio, do
     ++n;
   }
   return std::max(n, 1);
+}
+
+std::vector<char> triple_starts(const std::vector<double>& size, double limit, const std::vector<char>& locked,
+                                bool periodic) {
+  const int n = static_cast<int>(size.size());
+  std::vector<char> flag(n), start(n, 0);
+  for (int c = 0; c < n; ++c) flag[c] = 3 * size[c] <= limit;
+  auto wrap = [&](int t) { return periodic ? ((t % n) + n) % n : t; };
+  // Walk start: a locked node, else the start of a run, else cell 0.
+  int first = 0;
+  if (periodic) {
+    int run = -1, lock = -1;
+    for (int t = 0; t < n; ++t) {
+      if (run < 0 && flag[t] && !flag[wrap(t - 1)]) run = t;
+      if (lock < 0 && locked[t]) lock = t;
+    }
+    first = lock >= 0 ? lock : (run >= 0 ? run : 0);
+  }
+  for (int off = 0; off < n;) {
+    const int c = wrap(first + off);
+    if (!flag[c]) {
+      ++off;
+      continue;
+    }
+    int len = 1;
+    while (off + len < n && flag[wrap(first + off + len)] && !locked[wrap(first + off + len)]) ++len;
+    const int r = len % 3;
+    const int lead = r == 2 ? 1 : (r == 1 && size[c] >= size[wrap(c + len - 1)] ? 1 : 0);
+    for (int k = lead; k + 3 <= len - (r - lead); k += 3) start[wrap(c + k)] = 1;
+    off += len;
+  }
+  return start;
+}
+
+double SurfaceLayer::depth() const {
+  double d = 0;
+  for (double r : rows) d += r;
+  return d;
+}
+
+SurfaceLayer surface_layer(double fine, double fine_depth, double ratio, double path_depth, double min_last) {
+  SurfaceLayer l;
+  const int n_fine = std::max(1, static_cast<int>(std::lround(fine_depth / fine)));
+  double d = 0, h = fine;
+  for (int k = 0; k < n_fine; ++k, d += fine) l.rows.push_back(fine);
+  while (d < path_depth * (1 - 1e-9)) {
+    h *= ratio;
+    l.rows.push_back(h);
+    d += h;
+  }
+  l.path_rows = static_cast<int>(l.rows.size());
+  l.rows.push_back(std::max(h * ratio, min_last));
+  l.ratio = ratio;
+  l.min_last = min_last;
+  return l;
+}
+
+SurfaceLayer SurfaceLayer::fitted(double room, double extra_rows, const std::string& where) const {
+  SurfaceLayer l = *this;
+  while (l.depth() + extra_rows * l.rows.back() > room * (1 + 1e-12)) {
+    if (l.path_rows <= 1) {
+      throw MeshError(where + ": " + std::to_string(room) + " m under the running surface cannot hold a " +
+                      std::to_string(rows.front()) + " m contact row and a " + std::to_string(l.rows.back()) +
+                      " m transition row (reduce mesh.contact_size_m or mesh.path_size_m)");
+    }
+    --l.path_rows;
+    l.rows.resize(l.path_rows);
+    l.rows.push_back(std::max(l.rows.back() * ratio, min_last));
+  }
+  return l;
+}
+
+std::vector<double> layer_column(double length, const std::vector<double>& layer, double ratio, double max_size,
+                                 int extra_cells) {
+  double used = 0;
+  for (double r : layer) used += r;
+  const double rest = length - used;
+  const double first = std::min(layer.back() * ratio, std::max(max_size, layer.back()));
+  if (rest < 0.5 * layer.back()) {
+    throw MeshError("section: a running-surface layer of " + std::to_string(used) +
+                    " m does not fit in a column of " + std::to_string(length) +
+                    " m (reduce mesh.path_depth_m or mesh.fine_depth_m)");
+  }
+  const int n = column_cell_count(rest, first, 0, ratio, std::max(max_size, first)) + extra_cells;
+  std::vector<double> cells = layer;
+  for (double c : column_cells(rest, n, first, 0, ratio)) cells.push_back(c);
+  return cells;
 }
 
 std::vector<double> cumulative(const std::vector<double>& cells) {

@@ -5,6 +5,7 @@
 // capped at max_size.
 #pragma once
 
+#include <string>
 #include <vector>
 
 namespace rw::mesh {
@@ -40,6 +41,38 @@ std::vector<double> column_cells(double length, int n, double first, int n_const
 // Number of cells a column needs so that column_cells keeps its ratio <= ratio
 // while cells do not exceed max_size.
 int column_cell_count(double length, double first, int n_const, double ratio, double max_size);
+
+// Cells to merge by three: runs of consecutive cells with 3 x size <= limit that do
+// not pass a locked node (locked[k]: node k, at the start of cell k) become
+// triples; a run's 1 or 2 leftover cells stay single at its ends (the larger end
+// first). Returns 1 per cell where a triple starts. Periodic: cell n - 1 is followed
+// by cell 0 (a triple may wrap).
+std::vector<char> triple_starts(const std::vector<double>& sizes, double limit, const std::vector<char>& locked,
+                                bool periodic);
+
+// Rows of a running-surface layer, from the surface down: `fine` down to fine_depth,
+// then growing by `ratio` until the layer reaches path_depth (path_rows rows: they
+// carry the finest sweep level), then one row of at least min_last (the row that
+// carries the 3-to-1 sweep transition).
+struct SurfaceLayer {
+  std::vector<double> rows;
+  int path_rows = 0;
+  double ratio = 1, min_last = 0;
+  double depth() const;
+  // The layer cut to fit a section that leaves `room` [m] under the running surface:
+  // path rows are dropped from the bottom (at least one is kept) until
+  // depth() + extra_rows x the last row <= room (the last row is resized to
+  // max(ratio x the row above, min_last)). Throws MeshError when even one row does
+  // not fit; `where` names the section in the message.
+  SurfaceLayer fitted(double room, double extra_rows, const std::string& where) const;
+};
+SurfaceLayer surface_layer(double fine, double fine_depth, double ratio, double path_depth, double min_last);
+
+// Cells of a column of the given length that starts with the layer rows and grows
+// from the last one by <= ratio up to max_size (layer.size() + at least one cells).
+// Throws MeshError when the layer does not fit.
+std::vector<double> layer_column(double length, const std::vector<double>& layer, double ratio, double max_size,
+                                 int extra_cells = 0);
 
 // Positions (0 = start, length = end) from cell sizes.
 std::vector<double> cumulative(const std::vector<double>& cells);

@@ -16,13 +16,14 @@ namespace {
 // Preset table: sizes in metres (see mesh/README.md for the resulting meshes).
 struct Preset {
   const char* name;
-  double contact, path, coarse, section, slab, fine_depth;
+  double contact, path, coarse, section, slab, fine_depth, path_depth;
 };
-// coarse: <= 60k elements, hence 5 mm contact elements.
+// Path size 1.25 x contact size (wheel polygon ripple path^2 / 8R <= 11 um at
+// R = 0.43 m); coarse: <= 60k elements, hence 5 mm contact elements.
 constexpr Preset kPresets[] = {
-    {"coarse", 5e-3, 30e-3, 0.1, 25e-3, 0.15, 5e-3},
-    {"medium", 2.5e-3, 8e-3, 0.06, 12e-3, 0.1, 5e-3},
-    {"paper", 1.5e-3, 4e-3, 0.04, 8e-3, 0.06, 6e-3},
+    {"coarse", 5e-3, 6.25e-3, 0.1, 25e-3, 0.15, 5e-3, 10e-3},
+    {"medium", 2.5e-3, 3.125e-3, 0.06, 12e-3, 0.1, 5e-3, 10e-3},
+    {"paper", 1.5e-3, 1.875e-3, 0.04, 8e-3, 0.06, 6e-3, 12e-3},
 };
 
 }  // namespace
@@ -38,6 +39,7 @@ MeshControls mesh_preset(std::string_view name) {
     m.section_size_m = p.section;
     m.slab_size_m = p.slab;
     m.fine_depth_m = p.fine_depth;
+    m.path_depth_m = p.path_depth;
     return m;
   }
   throw MeshError("mesh.preset = \"" + std::string(name) + "\": unknown preset (expected coarse, medium or paper)");
@@ -77,7 +79,8 @@ void validate(const TrackModelParams& p) {
               {"mesh.section_size_m", m.section_size_m},
               {"mesh.slab_size_m", m.slab_size_m},
               {"mesh.fine_band_half_width_m", m.fine_band_half_width_m},
-              {"mesh.fine_depth_m", m.fine_depth_m}});
+              {"mesh.fine_depth_m", m.fine_depth_m},
+              {"mesh.path_depth_m", m.path_depth_m}});
   c.non_negative("mesh.path_margin_m", m.path_margin_m);
   c.finite("mesh.fine_zone_start_m", m.fine_zone_start_m);
   c.finite("mesh.fine_zone_end_m", m.fine_zone_end_m);
@@ -91,6 +94,9 @@ void validate(const TrackModelParams& p) {
   if (m.path_size_m < m.contact_size_m) c.fail("mesh.path_size_m", m.path_size_m, ">= mesh.contact_size_m");
   if (m.coarse_size_m < m.path_size_m) c.fail("mesh.coarse_size_m", m.coarse_size_m, ">= mesh.path_size_m");
   if (m.section_size_m < m.contact_size_m) c.fail("mesh.section_size_m", m.section_size_m, ">= mesh.contact_size_m");
+  if (m.path_depth_m > 0.5 * rail.head_height * 1e-3) {
+    c.fail("mesh.path_depth_m", m.path_depth_m, "at most half the " + rail.name + " rail head height");
+  }
   if (m.fine_zone_end_m <= m.fine_zone_start_m) c.fail("mesh.fine_zone_end_m", m.fine_zone_end_m, "> mesh.fine_zone_start_m");
 
   c.non_negative("rail.inclination_denominator", p.rail.inclination_denominator);

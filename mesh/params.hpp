@@ -87,11 +87,14 @@ struct MeshControls {
   double grading_ratio = 1.3;     // [mesh] max size ratio between neighbours in graded directions
   double fine_zone_start_m = -0.15;  // [mesh] x range of the finest rail zone (and the wheel arc
   double fine_zone_end_m = 0.45;     //        that rolls over it)
-  double path_size_m = 0.03;         // extra: size along the rest of the rolling path
+  double path_size_m = 6.25e-3;      // extra: size along the rest of the rolling path (rail x, wheel circumference)
   double section_size_m = 0.025;     // extra: largest size inside the rail and wheel cross-sections
   double slab_size_m = 0.15;         // extra: slab element size
   double fine_band_half_width_m = 0.008;  // extra: lateral half-width of the fine band on rail and wheel
   double fine_depth_m = 5e-3;        // extra: depth below the running surfaces kept at contact size
+  // extra: depth below the running surfaces (in the fine band) kept at the finest
+  // sweep level: rail x and wheel circumferential sizes <= path size along the path
+  double path_depth_m = 10e-3;
   double path_margin_m = 0.05;       // extra: rolling path and fine arcs extended by this at both ends
 };
 

@@ -3,12 +3,16 @@
 #include "mesh/grading.hpp"
 #include "mesh/placement.hpp"
 #include "mesh/rail_section_mesh.hpp"
+#include "mesh/section_levels.hpp"
+#include "mesh/swept_part.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace rw::mesh {
+namespace {
 
+// Level-0 node layers along the rail.
 std::vector<double> rail_layers(const TrackModelParams& p) {
   const MeshControls& m = p.mesh;
   const double x0 = p.rail.centre_x_m - p.rail.length_m / 2, x1 = p.rail.centre_x_m + p.rail.length_m / 2;
@@ -21,68 +25,84 @@ std::vector<double> rail_layers(const TrackModelParams& p) {
   return graded_nodes(x0, x1, f, {-p.weld.band_width_m / 2, p.weld.band_width_m / 2, p.run.start_x_m});
 }
 
+}  // namespace
+
 RailPart build_rail_part(const TrackModelParams& p, const RailSection& s, double cant, double contact_v,
                          double rolling_v, const WeldShape& weld) {
   const MeshControls& m = p.mesh;
   RailPart r;
   const double bw = m.fine_band_half_width_m;
-  r.section = mesh_rail_section(s, {m.contact_size_m, m.section_size_m, m.grading_ratio,
-                                    std::min(contact_v, rolling_v) - bw, std::max(contact_v, rolling_v) + bw,
-                                    contact_v, m.fine_depth_m});
-  r.layers = rail_layers(p);
+  const double band_lo = std::min(contact_v, rolling_v) - bw, band_hi = std::max(contact_v, rolling_v) + bw;
+  const SurfaceLayer layer = surface_layer_for(m);
+  r.section = mesh_rail_section(s, {m.contact_size_m, m.section_size_m, m.grading_ratio, band_lo, band_hi, contact_v,
+                                    m.fine_depth_m, layer});
   const SectionMesh& sec = r.section;
-  const std::size_t n2 = sec.nodes.size();
-
-  // Decay factor of the weld offset per section node: 1 on the crown, 0 from
-  // decay_depth down (smooth quadratic), 0 outside the head blocks.
-  std::vector<double> decay(n2, 0.0);
-  for (std::size_t q = 0; q < sec.quads.size(); ++q) {
-    if (sec.quad_block[q] > kHeadRight) continue;
-    for (int n : sec.quads[q]) {
-      const Vec2& pt = sec.nodes[n];
-      const double depth = std::max(0.0, s.crown_height(pt.x()) - pt.y());
-      const double t = std::max(0.0, 1.0 - depth / p.weld.decay_depth_m);
-      decay[n] = t * t;
-    }
-  }
-  std::vector<Vec2> laid(n2);
-  for (std::size_t n = 0; n < n2; ++n) laid[n] = lay_rail_point(sec.nodes[n].x(), sec.nodes[n].y(), cant);
-
-  PartMesh& pm = r.mesh;
-  const std::size_t nl = r.layers.size();
-  pm.x.reserve(nl * n2);
-  for (std::size_t k = 0; k < nl; ++k) {
-    const double xk = r.layers[k];
-    const double dz = weld(xk);
-    for (std::size_t n = 0; n < n2; ++n) pm.add_node(xk, laid[n].x(), laid[n].y() + decay[n] * dz, xk);
-  }
+  // Levels along x: path cells merged by 3, then up to the coarse size; the weld band
+  // edges stay node layers at every level.
   const double half_band = p.weld.band_width_m / 2;
-  const double path_lo = p.run.start_x_m - m.path_margin_m, path_hi = p.run.end_x_m + m.path_margin_m;
-  for (std::size_t k = 0; k + 1 < nl; ++k) {
-    const double xm = 0.5 * (r.layers[k] + r.layers[k + 1]);
-    const bool in_weld = xm > -half_band && xm < half_band;
-    for (std::size_t q = 0; q < sec.quads.size(); ++q) {
-      const auto& qd = sec.quads[q];
-      const Index e = pm.add_hex({r.node(k, qd[0]), r.node(k, qd[1]), r.node(k, qd[2]), r.node(k, qd[3]),
-                                  r.node(k + 1, qd[0]), r.node(k + 1, qd[1]), r.node(k + 1, qd[2]),
-                                  r.node(k + 1, qd[3])},
-                                 in_weld ? kPartWeld : kPartRail, in_weld ? kWeldMetal : kRailSteel, xm);
-      if (k == 0) pm.faces["rail_end_min_x"].push_back({e, {r.node(k, qd[0]), r.node(k, qd[1]), r.node(k, qd[2]), r.node(k, qd[3])}});
-      if (k + 2 == nl) {
-        pm.faces["rail_end_max_x"].push_back(
-            {e, {r.node(k + 1, qd[0]), r.node(k + 1, qd[1]), r.node(k + 1, qd[2]), r.node(k + 1, qd[3])}});
-      }
-    }
-    const bool on_path = r.layers[k + 1] > path_lo && r.layers[k] < path_hi;
-    for (const SectionMesh::TaggedEdge& te : sec.edges) {
-      const bool top = te.tag == EdgeTag::Crown && on_path;
-      if (!top && te.tag != EdgeTag::FootBottom) continue;
-      const int a = sec.quads[te.quad][te.local], b = sec.quads[te.quad][(te.local + 1) % 4];
-      const Index e = static_cast<Index>(k * sec.quads.size() + te.quad);
-      pm.faces[top ? "rail_top" : "rail_foot_bottom"].push_back(
-          {e, {r.node(k, a), r.node(k, b), r.node(k + 1, b), r.node(k + 1, a)}});
-    }
+  r.levels = build_sweep_levels(rail_layers(p), false, m.path_size_m,
+                                {std::min(m.coarse_size_m, 3 * m.path_size_m) * 1.01, m.coarse_size_m * 1.01},
+                                {-half_band, half_band});
+
+  // Levels by region: the running-surface layer's path rows across the whole head
+  // (level 0: the transition row below them then has rungs of the layer's last row
+  // and no corners), the rest of the head and the head-fillet rows of the web level
+  // 1, the web and foot below level 2.
+  auto depth = [&](const Vec2& q) { return std::max(0.0, s.crown_height(q.x()) - q.y()); };
+  LevelRules rules;
+  rules.quad_level.resize(sec.quads.size());
+  rules.exact.resize(sec.quads.size());
+  const int top = r.levels.count() - 1;
+  for (std::size_t q = 0; q < sec.quads.size(); ++q) {
+    const int row = sec.quad_depth_row[q], block = sec.quad_block[q];
+    const bool head = block == kHeadCentre || block == kHeadLeft || block == kHeadRight;
+    const bool contact = head && row >= 0 && row < sec.layer_path_rows;
+    rules.exact[q] = contact;
+    const bool upper = head || (block == kWeb && quad_centroid(sec, static_cast<int>(q)).y() > s.side[0].web_top.y());
+    rules.quad_level[q] = contact ? 0 : std::min(top, upper ? 1 : 2);
   }
+  // One level over the foot bottom: the fastener pads integrate over plain faces.
+  rules.same_level.emplace_back();
+  for (const SectionMesh::TaggedEdge& te : sec.edges) {
+    if (te.tag != EdgeTag::FootBottom) continue;
+    rules.same_level.back().push_back(sec.quads[te.quad][te.local]);
+    rules.same_level.back().push_back(sec.quads[te.quad][(te.local + 1) % 4]);
+  }
+  rules.sweep_size = [&](int l, int) { return r.levels.nominal[l]; };
+  rules.min_length = kTemplateLengthFraction * m.contact_size_m;
+  r.node_level = section_node_levels(sec, rules);
+
+  SweepInput in;
+  in.section = &sec;
+  in.levels = &r.levels;
+  in.node_level = &r.node_level;
+  // The weld offset fades with depth (smooth quadratic): 1 on the crown, 0 from the
+  // decay depth down, so crown nodes follow z(x) exactly.
+  in.place = [&](const Vec2& q, double x) {
+    const Vec2 laid = lay_rail_point(q.x(), q.y(), cant);
+    const double t = std::max(0.0, 1.0 - depth(q) / p.weld.decay_depth_m);
+    return std::array<double, 3>{x, laid.x(), laid.y() + t * t * weld(x)};
+  };
+  in.classify = [&](int, double lo, double hi) {
+    const double xm = 0.5 * (lo + hi);
+    const bool in_weld = xm > -half_band && xm < half_band;
+    return std::make_pair(in_weld ? kPartWeld : kPartRail, in_weld ? kWeldMetal : kRailSteel);
+  };
+  SweptPart sw = sweep_section(in);
+  r.mesh = std::move(sw.mesh);
+  const double path_lo = p.run.start_x_m - m.path_margin_m, path_hi = p.run.end_x_m + m.path_margin_m;
+  for (const SweptPart::TaggedFace& tf : sw.tagged) {
+    if (tf.tag == EdgeTag::FootBottom) r.mesh.faces["rail_foot_bottom"].push_back(tf.face);
+    if (tf.tag != EdgeTag::Crown) continue;
+    double lo = 1e300, hi = -1e300;
+    for (Index n : tf.face.nodes) {
+      lo = std::min(lo, sw.node_s[n]);
+      hi = std::max(hi, sw.node_s[n]);
+    }
+    if (hi > path_lo && lo < path_hi) r.mesh.faces["rail_top"].push_back(tf.face);
+  }
+  r.mesh.faces["rail_end_min_x"] = std::move(sw.ends[0]);
+  r.mesh.faces["rail_end_max_x"] = std::move(sw.ends[1]);
   return r;
 }
 

@@ -145,44 +145,39 @@ SectionMesh mesh_rail_section(const RailSection& s, const SectionSizing& z) {
                                           repeat(EdgeTag::None, n_web), repeat(EdgeTag::HeadFillet, nb[2]),
                                           repeat(EdgeTag::Jaw, nb[3])});
 
-  // Head centre, upper part: vertical columns from a horizontal line down to the
-  // crown, fine cells at the crown in the band, then graded.
-  double w_low = 1e300;
-  for (const Vec2& p : top_centre) w_low = std::min(w_low, p.y());
-  const double w_d = std::max(D[0].y(), D[1].y());
-  const double w_mid = w_low - std::clamp(2 * z.fine_depth, 0.25 * (w_low - w_d), 0.5 * (w_low - w_d));
+  // Head centre, upper part: the running-surface layer (the same row sizes in every
+  // column, measured down the vertical columns from the crown), fitted to the
+  // shallowest column with room for one more row of its last row's size below.
+  double room = 1e300;
+  for (int i = 0; i <= n_top; ++i) room = std::min(room, top_centre[i].y() - bottom_centre[i].y());
+  const SurfaceLayer fit = z.layer.fitted(room, 1.0, "rail section (head centre)");
+  const int n_up = static_cast<int>(fit.rows.size());
+  const std::vector<double> lpos = cumulative(fit.rows);
+  const double d_up = lpos.back();
   std::vector<Vec2> mid(n_top + 1);
-  for (int i = 0; i <= n_top; ++i) mid[i] = Vec2(top_centre[i].x(), w_mid);
-  // The same fine start in every column keeps the rows level across the head.
-  const int n_fine = std::max(1, static_cast<int>(std::lround(z.fine_depth / z.fine)));
-  std::vector<double> len(n_top + 1);
-  int n_up = 1;
+  std::vector<std::vector<double>> t(n_top + 1, std::vector<double>(n_up + 1));
   for (int i = 0; i <= n_top; ++i) {
-    len[i] = top_centre[i].y() - w_mid;
-    n_up = std::max(n_up, column_cell_count(len[i], z.fine, n_fine, z.ratio, h));
-  }
-  std::vector<std::vector<double>> t(n_top + 1);
-  double last_cell = 0;
-  for (int i = 0; i <= n_top; ++i) {
-    const std::vector<double> cells = column_cells(len[i], n_up, z.fine, n_fine, z.ratio);
-    last_cell = std::max(last_cell, cells.back());
-    const std::vector<double> pos = cumulative(cells);
-    t[i].resize(n_up + 1);
-    for (int j = 0; j <= n_up; ++j) t[i][j] = 1.0 - pos[n_up - j] / len[i];
+    mid[i] = top_centre[i] - Vec2(0.0, d_up);
+    for (int j = 0; j <= n_up; ++j) t[i][j] = 1.0 - lpos[n_up - j] / d_up;
   }
   const Grid head_upper = column_block(mid, top_centre, t);
-  // Lower part: TFI down to the jaw, fillet halves and neck; split lines graded on.
-  const double l_split = w_mid - w_d;
-  const int n_low = std::max(1, column_cell_count(l_split, std::min(last_cell * z.ratio, h), 0, z.ratio, h));
-  auto split_lower = [&](const Vec2& d) {
-    const std::vector<double> pos = cumulative(column_cells(w_mid - d.y(), n_low, std::min(last_cell * z.ratio, h), 0, z.ratio));
+  // Lower part: TFI down to the jaw, fillet halves and neck; split lines graded on
+  // from the layer's last row.
+  const double last_cell = fit.rows.back(), first_low = std::min(last_cell * z.ratio, std::max(h, last_cell));
+  int n_low = 1;
+  for (int k = 0; k < 2; ++k) {
+    const double len = (k == 0 ? mid.front() : mid.back()).y() - D[k].y();
+    n_low = std::max(n_low, column_cell_count(len, first_low, 0, z.ratio, std::max(h, first_low)));
+  }
+  auto split_lower = [&](const Vec2& d, const Vec2& top) {
+    const std::vector<double> pos = cumulative(column_cells(top.y() - d.y(), n_low, first_low, 0, z.ratio));
     std::vector<Vec2> p(n_low + 1);
-    for (int j = 0; j <= n_low; ++j) p[j] = Vec2(d.x(), w_mid - pos[n_low - j]);
+    for (int j = 0; j <= n_low; ++j) p[j] = Vec2(d.x(), top.y() - pos[n_low - j]);
     p.front() = d;
-    p.back() = Vec2(d.x(), w_mid);
+    p.back() = top;
     return p;
   };
-  const std::vector<Vec2> low_left = split_lower(D[0]), low_right = split_lower(D[1]);
+  const std::vector<Vec2> low_left = split_lower(D[0], mid.front()), low_right = split_lower(D[1], mid.back());
   const Grid head_lower = tfi_block(bottom_centre, mid, low_left, low_right);
   const int n_v = n_low + n_up;
   std::vector<Vec2> split_left, split_right;  // D -> A
@@ -269,18 +264,21 @@ SectionMesh mesh_rail_section(const RailSection& s, const SectionSizing& z) {
   const Grid foot_right = tfi_block(wb1, wt1, fsplit_right, points_uniform(R.foot_edge, n_fv, true));
 
   SectionBuilder b;
-  b.add(head_upper, kHeadCentre, {{}, {}, repeat(EdgeTag::Crown, n_top), {}});
-  b.add(head_lower, kHeadCentre, {bottom_centre_tags, {}, {}, {}});
+  b.add(head_upper, kHeadCentre, {{}, {}, repeat(EdgeTag::Crown, n_top), {}}, {0});
+  b.add(head_lower, kHeadCentre, {bottom_centre_tags, {}, {}, {}}, {n_up});
   // Side blocks (right side orientation; the mirrored left side has i reversed, which
   // swaps its left and right sides).
   auto add_side = [&](const SkinTriangle& st, int block, bool mirrored) {
     const std::size_t na = st.skin.size() - 1, nb_jaw = st.strip.size() - 1, nr = st.strip[0].size() - 1;
     Tags side_tags = concat({repeat(EdgeTag::HeadSide, static_cast<std::size_t>(st.face_cells)),
                              repeat(EdgeTag::Crown, nr - st.face_cells)});
-    b.add(mirrored ? mirror(st.skin) : st.skin, block, {{}, {}, repeat(EdgeTag::Crown, na), {}});
-    if (mirrored) b.add(mirror(st.strip), block, {repeat(EdgeTag::Jaw, nb_jaw), {}, {}, side_tags});
-    else b.add(st.strip, block, {repeat(EdgeTag::Jaw, nb_jaw), side_tags, {}, {}});
-    b.add(mirrored ? mirror(st.core) : st.core, block, {repeat(EdgeTag::Jaw, st.core.size() - 1), {}, {}, {}});
+    // Depth rows continue the split line's: skin rows from the crown, then the core
+    // and the strip.
+    const int beta = static_cast<int>(st.skin[0].size()) - 1;
+    b.add(mirrored ? mirror(st.skin) : st.skin, block, {{}, {}, repeat(EdgeTag::Crown, na), {}}, {0});
+    if (mirrored) b.add(mirror(st.strip), block, {repeat(EdgeTag::Jaw, nb_jaw), {}, {}, side_tags}, {beta});
+    else b.add(st.strip, block, {repeat(EdgeTag::Jaw, nb_jaw), side_tags, {}, {}}, {beta});
+    b.add(mirrored ? mirror(st.core) : st.core, block, {repeat(EdgeTag::Jaw, st.core.size() - 1), {}, {}, {}}, {beta});
   };
   add_side(right, kHeadRight, false);
   add_side(left_m, kHeadLeft, true);
@@ -292,8 +290,18 @@ SectionMesh mesh_rail_section(const RailSection& s, const SectionSizing& z) {
   b.add(foot_right, kFootRight,
         {repeat(EdgeTag::FootBottom, wt1.size() - 1), repeat(EdgeTag::FootEdge, n_fv),
          repeat(EdgeTag::FootTop, wt1.size() - 1), {}});
+  // The layer keeps its row sizes: smoothing moves the other nodes only.
+  std::vector<bool> frozen;
+  for (const auto& col : head_upper) {
+    for (const Vec2& p : col) {
+      const int n = b.node(p);
+      if (static_cast<int>(frozen.size()) <= n) frozen.resize(n + 1, false);
+      frozen[n] = true;
+    }
+  }
   SectionMesh mesh = b.take();
-  smooth_section(mesh, {}, 20);
+  mesh.layer_path_rows = fit.path_rows;
+  smooth_section(mesh, frozen, 20);
   return mesh;
 }
 

@@ -3,9 +3,12 @@
 // crown, then TFI to the jaws), head left / right (skin, side strip and core each),
 // web (between the fillet midpoints), foot centre (columns) and foot wings (TFI).
 // The crown is fine (SectionSizing::fine) over the fine band and graded outward; the
-// head keeps the fine size down to fine_depth below the crown, then grows by the
-// grading ratio; web and foot use SectionSizing::max. A guarded smoothing pass
-// improves the worst quads. Quads carry the region id (RailBlock).
+// head centre carries the running-surface layer (SectionSizing::layer: the same row
+// sizes under the whole crown centre), then grows by the grading ratio; web and foot
+// use SectionSizing::max. A guarded smoothing pass improves the worst quads outside
+// the layer. Quads carry the region id (RailBlock); head quads their depth row
+// (SectionMesh::quad_depth_row: the rows of the layer and of the split lines, which
+// the head-side blocks continue to the head sides).
 #pragma once
 
 #include "mesh/rail_profile.hpp"

@@ -6,6 +6,18 @@
 
 namespace rw::mesh {
 
+Vec2 quad_centroid(const SectionMesh& m, int q) {
+  Vec2 c = Vec2::Zero();
+  for (int n : m.quads[q]) c += 0.25 * m.nodes[n];
+  return c;
+}
+
+double quad_area(const SectionMesh& m, int q) {
+  const auto& n = m.quads[q];
+  const Vec2 d1 = m.nodes[n[2]] - m.nodes[n[0]], d2 = m.nodes[n[3]] - m.nodes[n[1]];
+  return 0.5 * (d1.x() * d2.y() - d1.y() * d2.x());
+}
+
 int SectionBuilder::node(const Vec2& p) {
   constexpr double kTol = 1e-9;
   const std::int64_t a = std::llround(p.x() / kTol), b = std::llround(p.y() / kTol);
@@ -21,7 +33,7 @@ int SectionBuilder::node(const Vec2& p) {
   return id;
 }
 
-void SectionBuilder::add(const Grid& g, int block, const SideTags& tags) {
+void SectionBuilder::add(const Grid& g, int block, const SideTags& tags, SectionLayering layering) {
   const int ni = static_cast<int>(g.size()) - 1, nj = static_cast<int>(g[0].size()) - 1;
   std::vector<std::vector<int>> id(ni + 1, std::vector<int>(nj + 1));
   for (int i = 0; i <= ni; ++i)
@@ -32,6 +44,8 @@ void SectionBuilder::add(const Grid& g, int block, const SideTags& tags) {
       const int q = static_cast<int>(mesh_.quads.size());
       mesh_.quads.push_back({id[i][j], id[i + 1][j], id[i + 1][j + 1], id[i][j + 1]});
       mesh_.quad_block.push_back(block);
+      mesh_.quad_depth_row.push_back(layering.rows_above < 0 ? -1 : layering.rows_above + (nj - 1 - j));
+      mesh_.quad_column.push_back(layering.rows_above < 0 || layering.col0 < 0 ? -1 : layering.col0 + i);
       const EdgeTag t[4] = {j == 0 ? tag_of(tags.bottom, i) : EdgeTag::None,
                             i == ni - 1 ? tag_of(tags.right, j) : EdgeTag::None,
                             j == nj - 1 ? tag_of(tags.top, i) : EdgeTag::None,
@@ -41,6 +55,50 @@ void SectionBuilder::add(const Grid& g, int block, const SideTags& tags) {
       }
     }
   }
+}
+
+void SectionBuilder::add_quad(const std::array<Vec2, 4>& p, int block, const std::array<EdgeTag, 4>& tags,
+                              int depth_row) {
+  const int q = static_cast<int>(mesh_.quads.size());
+  mesh_.quads.push_back({node(p[0]), node(p[1]), node(p[2]), node(p[3])});
+  mesh_.quad_block.push_back(block);
+  mesh_.quad_depth_row.push_back(depth_row);
+  mesh_.quad_column.push_back(-1);
+  for (int e = 0; e < 4; ++e) {
+    if (tags[e] != EdgeTag::None) mesh_.edges.push_back({q, e, tags[e]});
+  }
+}
+
+MergeRow merge_row(const std::vector<Vec2>& top, const std::vector<char>& merge_start, double height,
+                   double inner_fraction) {
+  MergeRow r;
+  const Vec2 down(0.0, -height);
+  const int n = static_cast<int>(top.size()) - 1;
+  r.bottom.push_back(top[0] + down);
+  for (int c = 0; c < n;) {
+    const bool merged = merge_start[c] && c + 3 <= n;
+    const int next = c + (merged ? 3 : 1);
+    const Vec2 A = r.bottom.back(), B = top[next] + down;
+    r.bottom.push_back(B);
+    const bool first = c == 0, last = next == n;
+    if (!merged) {
+      r.quads.push_back({A, B, top[next], top[c]});
+      r.ends.push_back({first, last});
+    } else {
+      const Vec2 P = top[c + 1] + (1 - inner_fraction) * down, Q = top[c + 2] + (1 - inner_fraction) * down;
+      const Vec2 D = top[c], E = top[c + 1], F = top[c + 2], C = top[c + 3];
+      r.quads.push_back({A, P, E, D});
+      r.ends.push_back({first, false});
+      r.quads.push_back({P, Q, F, E});
+      r.ends.push_back({false, false});
+      r.quads.push_back({Q, B, C, F});
+      r.ends.push_back({false, last});
+      r.quads.push_back({A, B, Q, P});
+      r.ends.push_back({false, false});
+    }
+    c = next;
+  }
+  return r;
 }
 
 namespace {

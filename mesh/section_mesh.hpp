@@ -32,12 +32,29 @@ struct SectionMesh {
   std::vector<Vec2> nodes;
   std::vector<std::array<int, 4>> quads;
   std::vector<int> quad_block;
+  // Layered blocks under a running surface: row counted from the surface (0 at the
+  // surface) and column along it; -1 elsewhere.
+  std::vector<int> quad_depth_row, quad_column;
+  // Rows of the fitted running-surface layer above its transition row (the rows at
+  // the finest sweep level: SurfaceLayer::path_rows after fitting).
+  int layer_path_rows = 0;
   std::vector<TaggedEdge> edges;
 };
+
+// Mean of the four corners of quad q, and its area.
+Vec2 quad_centroid(const SectionMesh& m, int q);
+double quad_area(const SectionMesh& m, int q);
 
 // Points of a block: grid[i][j], i = 0..ni along the bottom edge (left to right),
 // j = 0..nj upward.
 using Grid = std::vector<std::vector<Vec2>>;
+
+// Layer indices of a grid's quads (SectionMesh::quad_depth_row / quad_column): the
+// grid's top row (j = nj - 1) is depth row rows_above; column i is col0 + i (col0 < 0:
+// no column index). rows_above < 0: not a layered block.
+struct SectionLayering {
+  int rows_above = -1, col0 = -1;
+};
 
 class SectionBuilder {
  public:
@@ -46,7 +63,10 @@ class SectionBuilder {
   struct SideTags {
     std::vector<EdgeTag> bottom, right, top, left;
   };
-  void add(const Grid& grid, int block, const SideTags& tags);
+  // layering: depth rows and columns of the grid's quads (below).
+  void add(const Grid& grid, int block, const SideTags& tags, SectionLayering layering = {});
+  // One quad (corners counter-clockwise), edge k from corner k to k + 1 tagged tags[k].
+  void add_quad(const std::array<Vec2, 4>& corners, int block, const std::array<EdgeTag, 4>& tags, int depth_row);
   int node(const Vec2& p);
   SectionMesh take() { return std::move(mesh_); }
 
@@ -69,6 +89,19 @@ class SectionBuilder {
 // raises the smallest corner scaled Jacobian of its quads without making any of them
 // thinner (area / longest edge); boundary and well-shaped regions stay as they are.
 void smooth_section(SectionMesh& m, const std::vector<bool>& frozen, int sweeps);
+
+// A row of 2D 3-to-1 transitions under the polyline `top` (left to right): each
+// group of three cells starting at a `merge` index becomes one cell of the row's
+// lower line, `height` below `top` (straight down, -y); the others stay single.
+// The quads (counter-clockwise) follow the template of swept_part.hpp with inner
+// nodes at `inner_fraction` of the height from the lower line.
+struct MergeRow {
+  std::vector<Vec2> bottom;
+  std::vector<std::array<Vec2, 4>> quads;
+  std::vector<std::array<bool, 2>> ends;  // per quad: its left / right edge is the row's end
+};
+MergeRow merge_row(const std::vector<Vec2>& top, const std::vector<char>& merge_start, double height,
+                   double inner_fraction);
 
 // Transfinite (Coons) interpolation of a block from its four edges (corners must
 // coincide: bottom[0] = left[0], bottom.back() = right[0], top[0] = left.back(),

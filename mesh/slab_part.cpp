@@ -38,17 +38,17 @@ SlabPart build_slab_part(const TrackModelParams& p, double foot_width) {
   for (int k = 0; k <= nz; ++k) s.zs.push_back(k == nz ? z_top : z_bot + p.slab.thickness_m * k / nz);
 
   PartMesh& pm = s.mesh;
-  for (std::size_t i = 0; i < s.xs.size(); ++i)
-    for (std::size_t j = 0; j < s.ys.size(); ++j)
-      for (std::size_t k = 0; k < s.zs.size(); ++k) pm.add_node(s.xs[i], s.ys[j], s.zs[k], s.xs[i]);
+  for (std::size_t j = 0; j < s.ys.size(); ++j)
+    for (std::size_t k = 0; k < s.zs.size(); ++k)
+      for (std::size_t i = 0; i < s.xs.size(); ++i) pm.add_node(s.xs[i], s.ys[j], s.zs[k]);
   const std::size_t ni = s.xs.size() - 1, nj = s.ys.size() - 1, nk = s.zs.size() - 1;
-  for (std::size_t i = 0; i < ni; ++i) {
-    for (std::size_t j = 0; j < nj; ++j) {
-      for (std::size_t k = 0; k < nk; ++k) {
+  for (std::size_t j = 0; j < nj; ++j) {
+    for (std::size_t k = 0; k < nk; ++k) {
+      for (std::size_t i = 0; i < ni; ++i) {
         const std::array<Index, 8> n{s.node(i, j, k),         s.node(i + 1, j, k),     s.node(i + 1, j + 1, k),
                                      s.node(i, j + 1, k),     s.node(i, j, k + 1),     s.node(i + 1, j, k + 1),
                                      s.node(i + 1, j + 1, k + 1), s.node(i, j + 1, k + 1)};
-        const Index e = pm.add_hex(n, kPartSlab, kSlabConcrete, 0.5 * (s.xs[i] + s.xs[i + 1]));
+        const Index e = pm.add_hex(n, kPartSlab, kSlabConcrete);
         if (k == 0) pm.faces["slab_bottom"].push_back({e, {n[0], n[1], n[2], n[3]}});
         if (k + 1 == nk) pm.faces["slab_top"].push_back({e, {n[4], n[5], n[6], n[7]}});
         if (i == 0) pm.faces["slab_end_min_x"].push_back({e, {n[0], n[3], n[7], n[4]}});

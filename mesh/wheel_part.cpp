@@ -1,81 +1,15 @@
 #include "mesh/wheel_part.hpp"
 
 #include "mesh/grading.hpp"
-#include "mesh/mesh_error.hpp"
+#include "mesh/section_levels.hpp"
+#include "mesh/swept_part.hpp"
 #include "mesh/wheel_section_mesh.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <map>
 
 namespace rw::mesh {
-namespace {
-
-// Cells of one circumferential level: node angles (size n + 1, last = first + 2 pi).
-struct Level {
-  std::vector<double> theta;
-  int cells() const { return static_cast<int>(theta.size()) - 1; }
-  // Angle of node t for any integer t (periodic continuation).
-  double at(int t) const {
-    const int n = cells();
-    const int q = (t % n + n) % n;
-    return theta[q] + 2 * M_PI * ((t - q) / n);
-  }
-};
-
-// A run of cells of the level above a transition row: merged (3 cells) or not (1).
-struct Group {
-  int first;  // first cell in the upper level
-  bool merged;
-};
-
-// Groups cells flagged too small into triples (runs extended to multiples of 3).
-std::vector<Group> merge_groups(const std::vector<bool>& small) {
-  const int n = static_cast<int>(small.size());
-  std::vector<bool> flag = small;
-  // Start the scan at an unflagged cell so that runs do not wrap.
-  int start = 0;
-  while (start < n && flag[start]) ++start;
-  std::vector<Group> groups;
-  if (start == n) {  // everything small: n is a multiple of 3 by construction
-    for (int t = 0; t < n; t += 3) groups.push_back({t, true});
-    return groups;
-  }
-  for (int off = 0; off < n;) {
-    const int t = (start + off) % n;
-    if (!flag[t]) {
-      groups.push_back({t, false});
-      ++off;
-      continue;
-    }
-    int len = 0;
-    while (off + len < n && flag[(start + off + len) % n]) ++len;
-    // Extend the run over following unflagged cells to a multiple of 3.
-    while (len % 3 != 0 && off + len < n) ++len;
-    const int triples = len / 3;
-    for (int g = 0; g < triples; ++g) groups.push_back({(t + 3 * g) % n, true});
-    for (int r = 3 * triples; r < len; ++r) groups.push_back({(t + r) % n, false});
-    off += len;
-  }
-  return groups;
-}
-
-Level coarser(const Level& up, const std::vector<Group>& groups, std::vector<int>& map_up_to_down) {
-  // Nodes of the lower level: the group boundaries, in increasing angle.
-  std::vector<int> kept;
-  for (const Group& g : groups) kept.push_back(g.first);
-  std::sort(kept.begin(), kept.end());
-  Level down;
-  map_up_to_down.assign(up.cells(), -1);
-  for (int t : kept) {
-    map_up_to_down[t] = static_cast<int>(down.theta.size());
-    down.theta.push_back(up.theta[t]);
-  }
-  down.theta.push_back(up.theta[kept.front()] + 2 * M_PI);
-  return down;
-}
-
-}  // namespace
 
 WheelPart build_wheel_part(const TrackModelParams& p, const TreadProfile& tread, const std::array<double, 3>& c,
                            double contact_a) {
@@ -89,7 +23,7 @@ WheelPart build_wheel_part(const TrackModelParams& p, const TreadProfile& tread,
   g.hub_lo = a_mid - w.hub_width_m / 2;
   g.hub_hi = a_mid + w.hub_width_m / 2;
 
-  // Level 0: circumferential cells at the rim (arc length measured at R0).
+  // Level 0 around the circle (arc length s at R0 from the initial contact, + toward +x).
   WheelPart out;
   const double C = 2 * M_PI * R0;
   const double run = p.run.end_x_m - p.run.start_x_m;
@@ -106,228 +40,81 @@ WheelPart build_wheel_part(const TrackModelParams& p, const TreadProfile& tread,
   out.fine_arc_end = f1 / R0;
   out.path_arc_begin = -m.path_margin_m / R0;
   out.path_arc_end = (run + m.path_margin_m) / R0;
-  int n0 = graded_cell_count(0.0, C, field);
-  n0 = (n0 + 8) / 9 * 9;  // two levels of 3-to-1 merging stay possible everywhere
-  Level level0;
-  for (double s : graded_nodes_count(0.0, C, field, n0)) level0.theta.push_back(s / R0);
-  level0.theta.back() = 2 * M_PI;
-  out.circumferential_cells = n0;
+  std::vector<double> s0 = graded_nodes(0.0, C, field, {});
+  s0.back() = C;
+  out.circumferential_cells = static_cast<int>(s0.size()) - 1;
+  // Three merges of the path cells: near the axle the circumference is ~3.5 times
+  // shorter than at the tread.
+  out.levels = build_sweep_levels(std::move(s0), true, m.path_size_m,
+                                                {3 * m.path_size_m * 1.01, 9 * m.path_size_m * 1.01,
+                                                 27 * m.path_size_m * 1.01},
+                                                {});
+  const SweepLevels& levels = out.levels;
+  out.transition_levels = levels.count() - 1;
 
-  // Transition rows: merge cells that would get smaller than the rim's own smallest
-  // cells (the fine arc on the rim underside) further in.
-  const double thr = r_in / R0 * m.contact_size_m * (1 - 1e-9);
-  auto too_small = [&](const Level& lv, double radius) {
-    std::vector<bool> f(lv.cells());
-    bool any = false;
-    for (int t = 0; t < lv.cells(); ++t) any |= (f[t] = radius * (lv.theta[t + 1] - lv.theta[t]) < thr);
-    return std::make_pair(f, any);
-  };
-  std::vector<Level> levels{level0};
-  std::vector<std::vector<Group>> groups;
-  std::vector<std::vector<int>> maps;
-  {
-    auto [small1, need1] = too_small(level0, w.hub_bore_radius_m);
-    if (need1) {
-      // Zone 1 reaches down to the hub top (conservative: the web bottom radius).
-      small1 = too_small(level0, w.hub_outer_radius_m).first;
-      groups.push_back(merge_groups(small1));
-      maps.emplace_back();
-      levels.push_back(coarser(level0, groups.back(), maps.back()));
-      auto [small2, need2] = too_small(levels[1], w.hub_bore_radius_m);
-      if (need2) {
-        groups.push_back(merge_groups(small2));
-        maps.emplace_back();
-        levels.push_back(coarser(levels[1], groups.back(), maps.back()));
-      }
-    }
-  }
-  const int bands = static_cast<int>(groups.size());
-  out.transition_rows = bands;
-
-  // Web rows: transition rows 2/3 as tall as their smallest merged cell is wide: the
-  // template's corner angles stay >= 37 degrees (scaled Jacobian >= 0.6).
-  auto band_height = [&](int b, double radius) {
-    double wmin = 1e300;
-    const Level& up = levels[b];
-    for (const Group& gr : groups[b]) {
-      if (!gr.merged) continue;
-      const int t = gr.first;
-      double dth = 0;
-      for (int q = 0; q < 3; ++q) dth += up.at(t + q + 1) - up.at(t + q);
-      wmin = std::min(wmin, radius * dth);
-    }
-    return std::clamp(2.0 / 3.0 * wmin, 0.5 * m.contact_size_m, m.section_size_m);
-  };
-  std::vector<double> rows{w.hub_outer_radius_m};
-  const double h1 = bands >= 1 ? band_height(0, r_in) : 0.0;
-  const double h2 = bands >= 2 ? band_height(1, w.hub_outer_radius_m) : 0.0;
-  const double mid_lo = w.hub_outer_radius_m + h2, mid_hi = r_in - h1;
-  if (mid_hi - mid_lo < m.contact_size_m) {
-    std::ostringstream os;
-    os << "wheel: the web (radius " << w.hub_outer_radius_m << " to " << r_in
-       << " m) is too short for its transition rows; increase wheel.rim_thickness_m or reduce wheel.hub_outer_radius_m";
-    throw MeshError(os.str());
-  }
-  if (bands >= 2) rows.push_back(mid_lo);
-  const int n_mid = std::max(1, static_cast<int>(std::ceil((mid_hi - mid_lo) / m.section_size_m - 1e-9)));
-  for (int k = 1; k < n_mid; ++k) rows.push_back(mid_lo + (mid_hi - mid_lo) * k / n_mid);
-  rows.push_back(mid_hi);
-  if (bands >= 1) rows.push_back(r_in);
-  // Band b spans rows (band_lo[b], band_lo[b] + 1).
-  const int K = static_cast<int>(rows.size()) - 1;
-  const int band_lo[2] = {K - 1, 0};
-
+  std::vector<double> rows;
+  const int n_rows = std::max(2, static_cast<int>(std::ceil((r_in - w.hub_outer_radius_m) / m.section_size_m - 1e-9)));
+  for (int k = 0; k <= n_rows; ++k) rows.push_back(w.hub_outer_radius_m + (r_in - w.hub_outer_radius_m) * k / n_rows);
+  rows.back() = r_in;
   const double bw = m.fine_band_half_width_m;
-  const WheelSection ws = mesh_wheel_section(g, {m.contact_size_m, m.section_size_m, m.grading_ratio,
-                                                 std::min(0.0, contact_a) - bw, std::max(0.0, contact_a) + bw,
-                                                 contact_a, m.fine_depth_m},
-                                             rows);
-  const SectionMesh& sec = ws.mesh;
-  const int n2 = static_cast<int>(sec.nodes.size());
+  const double band_lo = std::min(0.0, contact_a) - bw, band_hi = std::max(0.0, contact_a) + bw;
+  const SurfaceLayer layer = surface_layer_for(m);
+  out.section = mesh_wheel_section(
+      g, {m.contact_size_m, m.section_size_m, m.grading_ratio, band_lo, band_hi, contact_a, m.fine_depth_m, layer},
+      rows);
+  const SectionMesh& sec = out.section;
 
-  // Zone (circumferential level) of each section node.
-  std::vector<int> zone(n2, 0);
-  const int hub_zone = bands;
+  // Levels by region: level 0 in the layer's path rows over the tread columns of the
+  // fine band, widened until the next column is wide enough for the corner template
+  // (the transition quads around level 0 are then the layer's last row, which is
+  // tall enough, and those columns); the rest of the rim level 1; the web and the hub
+  // as coarse as their cells allow (the circumference shrinks toward the axle).
+  std::map<int, double> col_width;  // layer column -> width at the tread
+  int col_lo = 1 << 20, col_hi = -1;
   for (std::size_t q = 0; q < sec.quads.size(); ++q) {
-    if (sec.quad_block[q] == kHub) for (int n : sec.quads[q]) zone[n] = hub_zone;
-  }
-  for (std::size_t j = 0; j < ws.web_nodes.size(); ++j) {
-    for (int k = 0; k <= K; ++k) {
-      int z = 0;
-      if (bands >= 1 && k <= K - 1) z = 1;
-      if (bands >= 2 && k == 0) z = 2;
-      zone[ws.web_nodes[j][k]] = z;
-    }
-  }
-
-  PartMesh& pm = out.mesh;
-  auto position = [&](double a, double r, double th) {
-    return std::array<double, 3>{c[0] + r * std::sin(th), c[1] + a, c[2] - r * std::cos(th)};
-  };
-  // Node ids: first[n] + t for section node n at angle index t of its zone's level.
-  std::vector<Index> first(n2);
-  for (int n = 0; n < n2; ++n) {
-    const Level& lv = levels[zone[n]];
-    first[n] = static_cast<Index>(pm.x.size());
-    for (int t = 0; t < lv.cells(); ++t) {
-      const auto q = position(sec.nodes[n].x(), sec.nodes[n].y(), lv.theta[t]);
-      pm.add_node(q[0], q[1], q[2], lv.theta[t]);
-    }
-  }
-  auto id = [&](int n, int t) {
-    const int cells = levels[zone[n]].cells();
-    return first[n] + static_cast<Index>(((t % cells) + cells) % cells);
-  };
-  auto mid_angle = [](const Level& lv, int t0, int t1) { return 0.5 * (lv.at(t0) + lv.at(t1)); };
-
-  // Which section quads are transition-row quads: band index or -1.
-  std::vector<int> band_of_quad(sec.quads.size(), -1);
-  std::vector<std::pair<int, int>> band_cell(sec.quads.size(), {-1, -1});  // (web column, band)
-  for (int b = 0; b < bands; ++b) {
-    const int k = band_lo[b];
-    for (std::size_t j = 0; j + 1 < ws.web_nodes.size(); ++j) {
-      const int n0 = ws.web_nodes[j][k], n1 = ws.web_nodes[j + 1][k];
-      for (std::size_t q = 0; q < sec.quads.size(); ++q) {
-        if (sec.quads[q][0] == n0 && sec.quads[q][1] == n1) {
-          band_of_quad[q] = b;
-          band_cell[q] = {static_cast<int>(j), b};
-        }
-      }
-    }
-  }
-
-  // Regular hexes: quad swept over the cells of its zone's level (reversed sweep
-  // direction for a positive Jacobian: (a, r, -theta) is right-handed).
-  for (std::size_t q = 0; q < sec.quads.size(); ++q) {
-    if (band_of_quad[q] >= 0) continue;
+    if (sec.quad_depth_row[q] != 0 || sec.quad_column[q] < 0) continue;
     const auto& qd = sec.quads[q];
-    const Level& lv = levels[zone[qd[0]]];
-    for (int t = 0; t < lv.cells(); ++t) {
-      pm.add_hex({id(qd[0], t + 1), id(qd[1], t + 1), id(qd[2], t + 1), id(qd[3], t + 1), id(qd[0], t),
-                  id(qd[1], t), id(qd[2], t), id(qd[3], t)},
-                 kPartWheel, kWheelSteel, mid_angle(lv, t, t + 1));
+    col_width[sec.quad_column[q]] = std::abs(sec.nodes[qd[1]].x() - sec.nodes[qd[0]].x());
+    const double a = quad_centroid(sec, static_cast<int>(q)).x();
+    if (a > band_lo && a < band_hi) {
+      col_lo = std::min(col_lo, sec.quad_column[q]);
+      col_hi = std::max(col_hi, sec.quad_column[q]);
     }
   }
-  for (const SectionMesh::TaggedEdge& te : sec.edges) {
-    if (te.tag != EdgeTag::Bore) continue;
-    const int a = sec.quads[te.quad][te.local], b = sec.quads[te.quad][(te.local + 1) % 4];
-    for (int t = 0; t < levels[zone[a]].cells(); ++t) {
-      pm.node_sets["hub_bore"].push_back(id(a, t));
-      pm.node_sets["hub_bore"].push_back(id(b, t));
-    }
+  const double corner_rung = std::max(kMinRungRatio * levels.nominal[0], kTemplateLengthFraction * m.contact_size_m / kCornerThinness);
+  while (col_width.count(col_lo - 1) && col_width[col_lo - 1] < corner_rung) --col_lo;
+  while (col_width.count(col_hi + 1) && col_width[col_hi + 1] < corner_rung) ++col_hi;
+  LevelRules rules;
+  rules.quad_level.resize(sec.quads.size());
+  rules.exact.resize(sec.quads.size());
+  for (std::size_t q = 0; q < sec.quads.size(); ++q) {
+    const int row = sec.quad_depth_row[q], col = sec.quad_column[q];
+    const bool contact = row >= 0 && row < sec.layer_path_rows && col >= col_lo && col <= col_hi;
+    rules.exact[q] = contact;
+    const Vec2 pc = quad_centroid(sec, static_cast<int>(q));
+    const int sized = coarsest_level_for(levels, std::sqrt(quad_area(sec, static_cast<int>(q))), pc.y() / R0);
+    rules.quad_level[q] = contact ? 0 : (sec.quad_block[q] == kRim ? std::min(1, levels.count() - 1) : std::max(1, sized));
   }
-  // Tread faces: regular hexes were added quad by quad, cell by cell.
-  {
-    std::vector<Index> hex_base(sec.quads.size(), -1);
-    Index count = 0;
-    for (std::size_t q = 0; q < sec.quads.size(); ++q) {
-      if (band_of_quad[q] >= 0) continue;
-      hex_base[q] = count;
-      count += levels[zone[sec.quads[q][0]]].cells();
-    }
-    for (const SectionMesh::TaggedEdge& te : sec.edges) {
-      if (te.tag != EdgeTag::Tread) continue;
-      const int a = sec.quads[te.quad][te.local], b = sec.quads[te.quad][(te.local + 1) % 4];
-      for (int t = 0; t < level0.cells(); ++t) {
-        pm.faces["wheel_tread"].push_back(
-            {hex_base[te.quad] + t, {id(a, t + 1), id(b, t + 1), id(b, t), id(a, t)}});
-      }
-    }
-  }
+  rules.sweep_size = [&](int l, int q) { return levels.nominal[l] * quad_centroid(sec, q).y() / R0; };
+  rules.min_length = kTemplateLengthFraction * m.contact_size_m;
+  out.node_level = section_node_levels(sec, rules);
 
-  // Transition rows.
-  for (int b = 0; b < bands; ++b) {
-    const Level& up = levels[b];
-    const std::vector<int>& map = maps[b];
-    const int k = band_lo[b];
-    const double r_lo = rows[k], r_hi = rows[k + 1], r_m = r_lo + 2.0 / 3.0 * (r_hi - r_lo);
-    // Interior template nodes per web column and merged group.
-    const std::size_t ncol = ws.web_nodes.size();
-    std::vector<std::vector<std::array<Index, 2>>> inner(ncol);
-    for (std::size_t j = 0; j < ncol; ++j) {
-      const double a = sec.nodes[ws.web_nodes[j][k]].x();
-      for (const Group& gr : groups[b]) {
-        if (!gr.merged) continue;
-        std::array<Index, 2> pq;
-        for (int i = 0; i < 2; ++i) {
-          const double th = up.at(gr.first + 1 + i);
-          const auto q = position(a, r_m, th);
-          pq[i] = pm.add_node(q[0], q[1], q[2], th);
-        }
-        inner[j].push_back(pq);
-      }
-    }
-    for (std::size_t j = 0; j + 1 < ncol; ++j) {
-      const int lo[2] = {ws.web_nodes[j][k], ws.web_nodes[j + 1][k]};
-      const int hi[2] = {ws.web_nodes[j][k + 1], ws.web_nodes[j + 1][k + 1]};
-      std::size_t merged_index = 0;
-      for (const Group& gr : groups[b]) {
-        const int t = gr.first;
-        auto lower = [&](int col, int tu) { return id(lo[col], map[tu % up.cells()]); };
-        auto upper = [&](int col, int tu) { return id(hi[col], tu); };
-        if (!gr.merged) {
-          pm.add_hex({lower(0, t + 1), lower(1, t + 1), upper(1, t + 1), upper(0, t + 1), lower(0, t), lower(1, t),
-                      upper(1, t), upper(0, t)},
-                     kPartWheel, kWheelSteel, mid_angle(up, t, t + 1));
-          continue;
-        }
-        // 3-to-1 template in (theta, r), extruded from column j to j + 1.
-        std::array<std::array<Index, 8>, 2> node{};  // [column][A B C D E F P Q]
-        for (int col = 0; col < 2; ++col) {
-          const auto& pq = inner[j + col][merged_index];
-          node[col] = {lower(col, t), lower(col, t + 3), upper(col, t + 3), upper(col, t),
-                       upper(col, t + 1), upper(col, t + 2), pq[0], pq[1]};
-        }
-        ++merged_index;
-        enum { A, B, Cc, D, E, F, P, Q };
-        const int quads[4][4] = {{A, P, E, D}, {P, Q, F, E}, {Q, B, Cc, F}, {A, B, Q, P}};
-        for (const auto& qd : quads) {
-          pm.add_hex({node[0][qd[0]], node[0][qd[1]], node[0][qd[2]], node[0][qd[3]], node[1][qd[0]],
-                      node[1][qd[1]], node[1][qd[2]], node[1][qd[3]]},
-                     kPartWheel, kWheelSteel, mid_angle(up, t, t + 3));
-        }
-      }
-    }
+  SweepInput in;
+  in.section = &sec;
+  in.levels = &levels;
+  in.node_level = &out.node_level;
+  in.reversed = true;  // (a, r, -theta) is right-handed
+  in.place = [&](const Vec2& q, double s) {
+    const double th = s / R0;
+    return std::array<double, 3>{c[0] + q.y() * std::sin(th), c[1] + q.x(), c[2] - q.y() * std::cos(th)};
+  };
+  in.classify = [](int, double, double) { return std::make_pair(Index{kPartWheel}, Index{kWheelSteel}); };
+  SweptPart sw = sweep_section(in);
+  out.mesh = std::move(sw.mesh);
+  std::vector<Index>& bore = out.mesh.node_sets["hub_bore"];
+  for (const SweptPart::TaggedFace& tf : sw.tagged) {
+    if (tf.tag == EdgeTag::Tread) out.mesh.faces["wheel_tread"].push_back(tf.face);
+    if (tf.tag == EdgeTag::Bore) bore.insert(bore.end(), tf.face.nodes.begin(), tf.face.nodes.end());
   }
   return out;
 }

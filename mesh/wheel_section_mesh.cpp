@@ -2,6 +2,7 @@
 
 #include "mesh/grading.hpp"
 #include "mesh/mesh_error.hpp"
+#include "mesh/section_levels.hpp"
 #include "mesh/skin_triangle.hpp"
 
 #include <algorithm>
@@ -29,7 +30,7 @@ Tags concat(std::initializer_list<std::pair<EdgeTag, std::size_t>> parts) {
 
 }  // namespace
 
-WheelSection mesh_wheel_section(const WheelGeometry& g, const SectionSizing& z, const std::vector<double>& web_rows) {
+SectionMesh mesh_wheel_section(const WheelGeometry& g, const SectionSizing& z, const std::vector<double>& web_rows) {
   const double h = z.max;
   const double a0 = g.tread.a_front(), a1 = g.tread.a_back(), r_in = g.rim_inner_radius;
   Path2D tread;
@@ -47,44 +48,110 @@ WheelSection mesh_wheel_section(const WheelGeometry& g, const SectionSizing& z, 
   std::vector<Vec2> top = points_at(tread, s_top);
   for (Vec2& p : top) p.y() = R0 + prof.offset(p.x());  // exactly on the profile
 
-  // Rim: skin under the tread and flange, strip along the back face, core. The front
-  // face is the split line: fine cells at the tread, then graded toward the underside.
-  const int n_fine = std::max(1, static_cast<int>(std::lround(z.fine_depth / z.fine)));
-  const double front_len = top.front().y() - r_in;
-  const int n_web = std::max(2, cells_for(g.web_hi - g.web_lo, h));
-  // The underside from the front face to the strip carries the web nodes.
-  auto underside = [&](int cells, const Vec2& end) {
-    const double l0 = g.web_lo - a0, l2 = end.x() - g.web_hi;
-    const int spare = cells - n_web;
-    if (spare < 2 || l2 <= 0) throw MeshError("wheel section: too few cells along the tread for the rim underside");
-    const int n0 = std::clamp(static_cast<int>(std::lround(spare * l0 / (l0 + l2))), 1, spare - 1);
-    return join({horizontal(a0, g.web_lo, r_in, n0), horizontal(g.web_lo, g.web_hi, r_in, n_web),
-                 horizontal(g.web_hi, end.x(), r_in, spare - n0)});
-  };
-  SkinTriangle rim;
-  int n_front = column_cell_count(front_len, z.fine, n_fine, z.ratio, h);
-  for (;;) {
-    const std::vector<double> pos = cumulative(column_cells(front_len, n_front, z.fine, n_fine, z.ratio));
-    std::vector<Vec2> split(n_front + 1);
-    for (int j = 0; j <= n_front; ++j) split[j] = Vec2(a0, top.front().y() - pos[n_front - j]);
-    split.front() = Vec2(a0, r_in);
-    split.back() = top.front();
-    try {
-      rim = skin_triangle({top, Vec2(a1, r_in), split, n_fine, underside});
+  const int n_out = static_cast<int>(top.size()) - 1;
+
+  // Flange root T: the first outline node beyond the fine band and the web where the
+  // outline rises by kFlangeSlope. None (a flangeless tread): the layer spans the rim.
+  constexpr double kFlangeSlope = 0.3;
+  int iT = n_out;
+  for (int i = 1; i < n_out; ++i) {
+    if (top[i].x() <= std::max(z.band_hi, g.web_hi) + z.fine) continue;
+    if (prof.slope(top[i].x()) >= kFlangeSlope) {
+      iT = i;
       break;
-    } catch (const MeshError&) {
-      // More rows so that the flange back fits into the strip along the back face.
-      if (++n_front > 200) throw;
     }
   }
-  // Web top nodes: the rim underside nodes between the web faces.
-  std::vector<Vec2> web_top;
-  for (const auto& col : rim.core) {
-    const Vec2& p = col.front();
-    if (p.x() >= g.web_lo - 1e-12 && p.x() <= g.web_hi + 1e-12) web_top.push_back(p);
+  const bool flange = iT < n_out;
+  const double aT = top[iT].x();
+
+  // Tread layer: the layer rows straight down from the outline, front face to T,
+  // fitted to the rim with room below for the merge row (ratio x the last row) and
+  // one core row.
+  const std::vector<Vec2> tread_top(top.begin(), top.begin() + iT + 1);
+  double room = 1e300;
+  for (const Vec2& p : tread_top) room = std::min(room, p.y() - r_in);
+  const SurfaceLayer fit = z.layer.fitted(room, std::max(z.ratio, 1.0) + 1, "wheel section (rim under the tread)");
+  const int K = static_cast<int>(fit.rows.size());
+  const std::vector<double> lpos = cumulative(fit.rows);
+  const double d_up = lpos.back();
+  std::vector<Vec2> layer_bottom(iT + 1);
+  std::vector<std::vector<double>> lt(iT + 1, std::vector<double>(K + 1));
+  for (int i = 0; i <= iT; ++i) {
+    layer_bottom[i] = tread_top[i] - Vec2(0.0, d_up);
+    for (int j = 0; j <= K; ++j) lt[i][j] = 1.0 - lpos[K - j] / d_up;
+  }
+  const Grid layer = column_block(layer_bottom, tread_top, lt);
+
+  // Below the layer a row of 2D 3-to-1 transitions merges the narrow cells (the fine
+  // band's), so that the core and the web do not inherit them.
+  std::vector<double> widths(iT);
+  for (int i = 0; i < iT; ++i) widths[i] = (layer_bottom[i + 1] - layer_bottom[i]).norm();
+  const double t_merge = std::max(fit.rows.back() * z.ratio, fit.rows.back());
+  const MergeRow merge =
+      merge_row(layer_bottom, triple_starts(widths, h, std::vector<char>(iT + 1, 0), false), t_merge, kInnerFraction);
+
+  // Core: from the merge row down to the rim underside; underside nodes below the
+  // core-top nodes, the web faces made nodes (at least two cells across the web).
+  const std::vector<Vec2>& core_top = merge.bottom;
+  const int nc = static_cast<int>(core_top.size()) - 1;
+  if (core_top.front().y() - r_in < fit.rows.back()) {
+    throw MeshError("internal: wheel section: no core row under the fitted running-surface layer");
+  }
+  std::vector<double> ux(nc + 1);
+  for (int i = 0; i <= nc; ++i) ux[i] = core_top[i].x();
+  int ilo = 1, ihi = 1;
+  for (int i = 1; i < nc; ++i) {
+    if (std::abs(ux[i] - g.web_lo) < std::abs(ux[ilo] - g.web_lo)) ilo = i;
+    if (std::abs(ux[i] - g.web_hi) < std::abs(ux[ihi] - g.web_hi)) ihi = i;
+  }
+  ihi = std::max(ihi, ilo + 2);
+  if (ihi >= nc) throw MeshError("wheel section: too few cells along the tread for the rim underside and the web");
+  std::vector<Vec2> under(nc + 1);
+  for (int i = 0; i <= nc; ++i) {
+    double a;
+    if (i <= ilo) a = a0 + (ux[i] - a0) * (g.web_lo - a0) / (ux[ilo] - a0);
+    else if (i <= ihi) a = g.web_lo + (g.web_hi - g.web_lo) * (i - ilo) / (ihi - ilo);
+    else a = g.web_hi + (ux[i] - ux[ihi]) * (aT - g.web_hi) / (aT - ux[ihi]);
+    under[i] = Vec2(a, r_in);
+  }
+  under.front() = Vec2(a0, r_in);
+  under.back() = Vec2(aT, r_in);
+  const double first_core = std::min(t_merge * z.ratio, std::max(h, t_merge));
+  int n_core = 1;
+  for (const Vec2& e : {core_top.front(), core_top.back()}) {
+    n_core = std::max(n_core, column_cell_count(e.y() - r_in, first_core, 0, z.ratio, std::max(h, first_core)));
+  }
+  auto column_down = [&](const Vec2& bottom, const Vec2& upper) {  // bottom -> upper, cells growing downward
+    const std::vector<double> pos = cumulative(column_cells(upper.y() - bottom.y(), n_core, first_core, 0, z.ratio));
+    std::vector<Vec2> p(n_core + 1);
+    for (int j = 0; j <= n_core; ++j) p[j] = Vec2(bottom.x(), upper.y() - pos[n_core - j]);
+    p.front() = bottom;
+    p.back() = upper;
+    return p;
+  };
+  const std::vector<Vec2> core_left = column_down(under.front(), core_top.front());
+  const std::vector<Vec2> core_right = column_down(under.back(), core_top.back());
+  const Grid core = tfi_block(under, core_top, core_left, core_right);
+
+  // Flange region: the outline from T over the flange to the back face, as a skin
+  // triangle (skin under the outline, strip along the back face, core; no block corner
+  // on the smooth outline) over the stacked right sides of core, merge row and layer.
+  SkinTriangle fl;
+  if (flange) {
+    std::vector<Vec2> split = core_right;
+    for (int j = 0; j <= K; ++j) split.push_back(layer.back()[j]);
+    SkinTriangleInput in;
+    in.outline.assign(top.begin() + iT, top.end());
+    in.J = Vec2(a1, r_in);
+    in.split = split;
+    in.skin_rows = std::max(1, static_cast<int>(std::lround(z.fine_depth / z.fine)));
+    const Vec2 d = split.front();
+    in.base = [d](int cells, const Vec2& end) { return segment_points(d, end, uniform_fractions(cells)); };
+    fl = skin_triangle(in);
   }
 
-  // Web plate rows.
+  // Web plate rows under the web's underside nodes.
+  const std::vector<Vec2> web_top(under.begin() + ilo, under.begin() + ihi + 1);
   const int n_rows = static_cast<int>(web_rows.size()) - 1;
   std::vector<double> frac(n_rows + 1);
   for (int k = 0; k <= n_rows; ++k) frac[k] = (web_rows[k] - web_rows[0]) / (web_rows.back() - web_rows[0]);
@@ -105,35 +172,45 @@ WheelSection mesh_wheel_section(const WheelGeometry& g, const SectionSizing& z, 
   const Grid hub = column_block(bore, hub_top, std::vector<std::vector<double>>(hub_top.size(), hub_frac));
 
   SectionBuilder b;
-  const std::size_t n_skin_out = rim.skin.size() - 1, beta = rim.strip.size() - 1, gamma = rim.strip[0].size() - 1;
-  b.add(rim.skin, kRim, {{}, {}, Tags(n_skin_out, EdgeTag::Tread), Tags(rim.skin[0].size() - 1, EdgeTag::FrontFace)});
-  b.add(rim.strip, kRim,
-        {Tags(beta, EdgeTag::RimUnderside),
-         concat({{EdgeTag::BackFace, static_cast<std::size_t>(rim.face_cells)}, {EdgeTag::Tread, gamma - rim.face_cells}}),
-         {}, {}});
-  Tags under;
-  for (std::size_t i = 0; i + 1 < rim.core.size(); ++i) {
-    const double am = 0.5 * (rim.core[i][0].x() + rim.core[i + 1][0].x());
-    under.push_back(am > g.web_lo && am < g.web_hi ? EdgeTag::None : EdgeTag::RimUnderside);
+  const EdgeTag back_side = flange ? EdgeTag::None : EdgeTag::BackFace;
+  b.add(layer, kRim, {{}, Tags(K, back_side), Tags(iT, EdgeTag::Tread), Tags(K, EdgeTag::FrontFace)}, {0, 0});
+  for (std::size_t q = 0; q < merge.quads.size(); ++q) {
+    b.add_quad(merge.quads[q], kRim,
+               {EdgeTag::None, merge.ends[q][1] ? back_side : EdgeTag::None, EdgeTag::None,
+                merge.ends[q][0] ? EdgeTag::FrontFace : EdgeTag::None},
+               K);
   }
-  b.add(rim.core, kRim, {under, {}, {}, Tags(rim.core[0].size() - 1, EdgeTag::FrontFace)});
+  Tags under_tags;
+  for (int i = 0; i < nc; ++i) under_tags.push_back(i >= ilo && i < ihi ? EdgeTag::None : EdgeTag::RimUnderside);
+  b.add(core, kRim, {under_tags, Tags(n_core, back_side), {}, Tags(n_core, EdgeTag::FrontFace)}, {K + 1});
+  if (flange) {
+    // Depth rows continue the split's (the layer's at T); skin and core columns
+    // continue the tread's outline cells.
+    const std::size_t beta = fl.skin[0].size() - 1, n_strip = fl.strip.size() - 1, gamma = fl.strip[0].size() - 1;
+    const int rows_above = static_cast<int>(beta);
+    b.add(fl.skin, kRim, {{}, {}, Tags(fl.skin.size() - 1, EdgeTag::Tread), {}}, {0, iT});
+    b.add(fl.strip, kRim,
+          {Tags(n_strip, EdgeTag::RimUnderside),
+           concat({{EdgeTag::BackFace, static_cast<std::size_t>(fl.face_cells)}, {EdgeTag::Tread, gamma - fl.face_cells}}),
+           {}, {}},
+          {rows_above});
+    b.add(fl.core, kRim, {Tags(fl.core.size() - 1, EdgeTag::RimUnderside), {}, {}, {}}, {rows_above, iT});
+  }
   b.add(web, kWebPlate, {{}, Tags(n_rows, EdgeTag::WebFace), {}, Tags(n_rows, EdgeTag::WebFace)});
   b.add(hub, kHub,
         {Tags(hub_top.size() - 1, EdgeTag::Bore), Tags(n_hr, EdgeTag::HubSide),
          concat({{EdgeTag::HubTop, nh0}, {EdgeTag::None, web_top.size() - 1}, {EdgeTag::HubTop, nh2}}),
          Tags(n_hr, EdgeTag::HubSide)});
-  WheelSection out;
-  out.web_rows = web_rows;
-  out.web_nodes.assign(web.size(), std::vector<int>(n_rows + 1));
-  for (std::size_t j = 0; j < web.size(); ++j)
-    for (int k = 0; k <= n_rows; ++k) out.web_nodes[j][k] = b.node(web[j][k]);
-  out.mesh = b.take();
-  // Smooth the rim only: web and hub nodes carry the transition rows' radii.
-  std::vector<bool> frozen(out.mesh.nodes.size(), false);
-  for (std::size_t q = 0; q < out.mesh.quads.size(); ++q) {
-    if (out.mesh.quad_block[q] != kRim) for (int n : out.mesh.quads[q]) frozen[n] = true;
+  SectionMesh out = b.take();
+  out.layer_path_rows = fit.path_rows;
+  // Smooth core and flange only: the layer and the merge row keep their row sizes,
+  // web and hub nodes stay on their rows.
+  std::vector<bool> frozen(out.nodes.size(), false);
+  for (std::size_t q = 0; q < out.quads.size(); ++q) {
+    const int row = out.quad_depth_row[q];
+    if (out.quad_block[q] != kRim || (row >= 0 && row <= K)) for (int n : out.quads[q]) frozen[n] = true;
   }
-  smooth_section(out.mesh, frozen, 20);
+  smooth_section(out, frozen, 20);
   return out;
 }
 

@@ -24,15 +24,7 @@ struct WheelGeometry {
   double bore_radius, hub_outer_radius;
 };
 
-struct WheelSection {
-  SectionMesh mesh;
-  // Node ids of the web grid: web_nodes[column][row], row 0 at the hub, last row on
-  // the rim underside; rows at web_rows radii.
-  std::vector<std::vector<int>> web_nodes;
-  std::vector<double> web_rows;
-};
-
 // web_rows: increasing radii from hub_outer_radius to rim_inner_radius (>= 2 rows).
-WheelSection mesh_wheel_section(const WheelGeometry& g, const SectionSizing& sizing, const std::vector<double>& web_rows);
+SectionMesh mesh_wheel_section(const WheelGeometry& g, const SectionSizing& sizing, const std::vector<double>& web_rows);
 
 }  // namespace rw::mesh

@@ -5,6 +5,7 @@
 // the 1:40 cant), at the coarse preset and on the paper-preset section mesh.
 #include "mesh/rail_profile.hpp"
 #include "mesh/rail_section_mesh.hpp"
+#include "mesh/section_levels.hpp"
 #include "mesh/mesh_error.hpp"
 #include "mesh_fixture.hpp"
 
@@ -81,7 +82,7 @@ TEST(RailProfile, Cn60SectionAtPaperResolution) {
   const RailSection sec = build_rail_section(rail_drawing("CN60"), {});
   const MeshControls m = mesh_preset("paper");
   const SectionMesh sm = mesh_rail_section(sec, {m.contact_size_m, m.section_size_m, m.grading_ratio, -0.008, 0.016,
-                                                 0.004, m.fine_depth_m});
+                                                 0.004, m.fine_depth_m, surface_layer_for(m).rows});
   std::vector<std::array<Vec2, 4>> quads;
   for (const auto& q : sm.quads) quads.push_back({sm.nodes[q[0]], sm.nodes[q[1]], sm.nodes[q[2]], sm.nodes[q[3]]});
   expect_published(figures(quads));
