@@ -10,6 +10,13 @@
 #include <map>
 
 namespace rw::mesh {
+namespace {
+
+// Largest cell angle [rad] at level 0 (the rim: (0.0775)^2 / 6 = 0.1 % volume error)
+// and at the merged levels (web and hub, a third of the wheel's volume: 0.33 % there).
+constexpr double kMaxCellAngle = 0.0775, kMaxMergedCellAngle = 0.14;
+
+}  // namespace
 
 WheelPart build_wheel_part(const TrackModelParams& p, const TreadProfile& tread, const std::array<double, 3>& c,
                            double contact_a) {
@@ -32,7 +39,10 @@ WheelPart build_wheel_part(const TrackModelParams& p, const TreadProfile& tread,
   const double f1 = std::min(m.fine_zone_end_m, p.run.end_x_m) - p.run.start_x_m;
   SizeField field;
   field.period = C;
-  field.max_size = std::min(m.coarse_size_m, 2 * m.section_size_m);
+  // A cell of angle t revolves its section into a chord prism of sin(t) / t ~ 1 - t^2 / 6
+  // of the exact volume: no cell wider than kMaxCellAngle (volume error <= 0.1 %).
+  const double max_arc = kMaxCellAngle * R0;
+  field.max_size = std::min({m.coarse_size_m, 2 * m.section_size_m, max_arc});
   field.ratio = m.grading_ratio;
   field.zones.push_back({-m.path_margin_m, run + m.path_margin_m, m.path_size_m});
   if (f1 > f0) field.zones.push_back({f0, f1, m.contact_size_m});
@@ -43,11 +53,13 @@ WheelPart build_wheel_part(const TrackModelParams& p, const TreadProfile& tread,
   std::vector<double> s0 = graded_nodes(0.0, C, field, {});
   s0.back() = C;
   out.circumferential_cells = static_cast<int>(s0.size()) - 1;
-  // Three merges of the path cells: near the axle the circumference is ~3.5 times
-  // shorter than at the tread.
+  // Up to three merges of the path cells (near the axle the circumference is ~3.5
+  // times shorter than at the tread), none beyond kMaxMergedCellAngle.
+  const double max_merged = kMaxMergedCellAngle * R0;
   out.levels = build_sweep_levels(std::move(s0), true, m.path_size_m,
-                                                {3 * m.path_size_m * 1.01, 9 * m.path_size_m * 1.01,
-                                                 27 * m.path_size_m * 1.01},
+                                                {std::min(3 * m.path_size_m, max_merged) * 1.01,
+                                                 std::min(9 * m.path_size_m, max_merged) * 1.01,
+                                                 std::min(27 * m.path_size_m, max_merged) * 1.01},
                                                 {});
   const SweepLevels& levels = out.levels;
   out.transition_levels = levels.count() - 1;
