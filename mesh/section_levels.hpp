@@ -38,7 +38,7 @@ inline constexpr double kMinRungRatio = 0.5;
 // The parts ask for templates no thinner than this fraction of the contact size
 // (the level-0 hexahedra near the running surfaces are about half the contact size
 // thin at the head sides and the flange).
-inline constexpr double kTemplateLengthFraction = 0.5;
+inline constexpr double kTemplateLengthFraction = 0.55;
 
 // The running-surface layer of the rail head and the wheel rim: contact-size rows
 // down to mesh.fine_depth_m, graded rows down to mesh.path_depth_m (sweep level 0),
