@@ -4,7 +4,11 @@ node and cell counts, all cells hexahedra, elements per part, the hub-bore set, 
 a positive volume for every cell (VTK's vtkMeshQuality, independent of rw_mesh).
 Parses DIR/mesh.json with Python's json module: counts and the part map agree with
 the VTU, masses are volumes times densities, and the VTK cell volumes of each part
-sum to the volume the JSON reports (within 1e-4)."""
+sum to the volume the JSON reports: the exact trilinear volume (2x2x2 Gauss
+quadrature of det J, exact for the hexahedron's cubic det J), computed here with
+numpy from the points VTK read, within 1e-7 (the digits the JSON and VTU files carry); Verdict's volume only gives the sign,
+it is 8 x the centre Jacobian, exact for parallelepipeds only (the revolved and
+transition cells of the wheel differ from it by ~5e-4)."""
 import json
 import sys
 
@@ -31,15 +35,30 @@ q.SetHexQualityMeasureToVolume()
 q.Update()
 vol = vtk_to_numpy(q.GetOutput().GetCellData().GetArray("Quality"))
 assert (vol > 0).all(), "cells with non-positive volume: %d" % int((vol <= 0).sum())
+pts = vtk_to_numpy(g.GetPoints().GetData()).astype(float)
+conn = vtk_to_numpy(g.GetCells().GetConnectivityArray()).reshape(-1, 8)
+X = pts[conn]  # (cells, 8, 3), VTK hexahedron order
+ref = np.array([[-1, -1, -1], [1, -1, -1], [1, 1, -1], [-1, 1, -1], [-1, -1, 1], [1, -1, 1], [1, 1, 1], [-1, 1, 1]], float)
+exact = np.zeros(len(X))
+g1 = 1 / np.sqrt(3)
+for gp in np.array(np.meshgrid([-g1, g1], [-g1, g1], [-g1, g1])).reshape(3, -1).T:
+    # dN_a/dxi_k for the 8 trilinear shape functions at the Gauss point.
+    dn = np.empty((8, 3))
+    for k in range(3):
+        f = ref[:, k] / 8
+        for m in range(3):
+            if m != k:
+                f = f * (1 + ref[:, m] * gp[m])
+        dn[:, k] = f
+    jac = np.einsum("cai,ak->cik", X, dn)  # (cells, xyz, xi)
+    exact += np.linalg.det(jac)
 summary = json.load(open(d + "/mesh.json"))
 assert summary["nodes"] == nodes and summary["elements"] == cells
 assert summary["parts"] == {"rail": 0, "wheel": 1, "slab": 2, "weld": 3}
 for name, pid in summary["parts"].items():
     assert summary["elements_per_part"][name] == int((part == pid).sum())
-    vtk_volume = float(vol[part == pid].sum())
-    # Verdict's hex volume is the centre Jacobian times 8, exact for parallelepipeds
-    # only; the revolved wheel cells differ by O(cell angle^2): 1e-4 relative.
-    assert abs(vtk_volume - summary["volume_m3"][name]) <= 1e-4 * vtk_volume, (name, vtk_volume)
+    v = float(exact[part == pid].sum())
+    assert abs(v - summary["volume_m3"][name]) <= 1e-7 * v, (name, v, summary["volume_m3"][name])
 density = {"rail": 7850, "wheel": 7850, "slab": 2500, "weld": 7850}
 for name, rho in density.items():
     assert abs(summary["mass_kg"][name] - rho * summary["volume_m3"][name]) <= 1e-6 * summary["mass_kg"][name]
