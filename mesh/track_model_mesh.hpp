@@ -6,8 +6,9 @@
 // Elements are 8-node hexahedra in VTK order (nodes 0-3 one face, counter-clockwise
 // seen from nodes 4-7), positive Jacobian at every corner. Elements are sorted by
 // material so that each material is one contiguous range (`blocks`), and inside a
-// material by their sweep coordinate (x along the rail and slab, the angle around
-// the wheel); nodes are numbered in the same sweep order, part by part.
+// material part by part in each part's sweep-local order (section quad by quad, each
+// along the sweep); nodes part by part, section node by section node along the sweep
+// (the slab with x fastest).
 #pragma once
 
 #include <array>
@@ -64,7 +65,7 @@ struct WheelPlacement {
   double fine_arc_begin, fine_arc_end, path_arc_begin, path_arc_end;  // [rad]
   bool slope_matched;         // false: no crown point had the tread slope, the crown top was used
   int circumferential_cells;  // wheel cells around the rim
-  int transition_rows;        // rows of 3-to-1 transition elements in the wheel web (0..2)
+  int transition_rows;        // circumferential 3-to-1 sweep transitions in the wheel (0..3)
 };
 
 struct MeshQuality {
