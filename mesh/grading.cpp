@@ -208,23 +208,6 @@ SurfaceLayer SurfaceLayer::fitted(double room, double extra_rows, const std::str
   return l;
 }
 
-std::vector<double> layer_column(double length, const std::vector<double>& layer, double ratio, double max_size,
-                                 int extra_cells) {
-  double used = 0;
-  for (double r : layer) used += r;
-  const double rest = length - used;
-  const double first = std::min(layer.back() * ratio, std::max(max_size, layer.back()));
-  if (rest < 0.5 * layer.back()) {
-    throw MeshError("section: a running-surface layer of " + std::to_string(used) +
-                    " m does not fit in a column of " + std::to_string(length) +
-                    " m (reduce mesh.path_depth_m or mesh.fine_depth_m)");
-  }
-  const int n = column_cell_count(rest, first, 0, ratio, std::max(max_size, first)) + extra_cells;
-  std::vector<double> cells = layer;
-  for (double c : column_cells(rest, n, first, 0, ratio)) cells.push_back(c);
-  return cells;
-}
-
 std::vector<double> cumulative(const std::vector<double>& cells) {
   std::vector<double> pos{0.0};
   for (double c : cells) pos.push_back(pos.back() + c);

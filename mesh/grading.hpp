@@ -68,12 +68,6 @@ struct SurfaceLayer {
 };
 SurfaceLayer surface_layer(double fine, double fine_depth, double ratio, double path_depth, double min_last);
 
-// Cells of a column of the given length that starts with the layer rows and grows
-// from the last one by <= ratio up to max_size (layer.size() + at least one cells).
-// Throws MeshError when the layer does not fit.
-std::vector<double> layer_column(double length, const std::vector<double>& layer, double ratio, double max_size,
-                                 int extra_cells = 0);
-
 // Positions (0 = start, length = end) from cell sizes.
 std::vector<double> cumulative(const std::vector<double>& cells);
 
