@@ -21,6 +21,7 @@ add_library(rw_mesh
   spline.cpp
   surfaces.cpp
   swept_part.cpp
+  transition_templates.cpp
   sweep_levels.cpp
   weld_shape.cpp
   wheel_part.cpp

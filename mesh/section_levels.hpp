@@ -31,6 +31,8 @@ QuadLevels classify_quad(const std::array<int, 4>& quad, const std::vector<int>&
 // corner template, the smallest scaled Jacobian >= 0.51 (edge) and 0.45 (corner)
 // for a >= h, falling to 0.43 / 0.35 at a = 0.5 h.
 inline constexpr double kInnerFraction = 0.6;
+// Smallest rung fraction of the inner nodes (rung_fraction, transition_templates.hpp).
+inline constexpr double kMinInnerFraction = 0.1;
 inline constexpr double kEdgeThinness = 0.4;
 inline constexpr double kCornerThinness = 0.33;
 // Shortest rung, relative to the finer level's sweep size, of a transition quad.

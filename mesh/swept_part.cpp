@@ -2,6 +2,7 @@
 
 #include "mesh/hex_geometry.hpp"
 #include "mesh/section_levels.hpp"
+#include "mesh/transition_templates.hpp"
 
 #include <algorithm>
 #include <map>
@@ -88,12 +89,12 @@ class Sweeper {
     }
     return base;
   }
-  // First inner node of rung (coarse node c, fine node f), kInnerFraction toward f.
+  // First inner node of rung (coarse node c, fine node f), at fraction(c, f) toward f.
   Index rung(int c, int f) {
     const auto key = std::make_pair(c, f);
     const auto it = rung_.find(key);
     if (it != rung_.end()) return it->second;
-    const Vec2 p = sec_.nodes[c] + kInnerFraction * (sec_.nodes[f] - sec_.nodes[c]);
+    const Vec2 p = sec_.nodes[c] + fraction(c, f) * (sec_.nodes[f] - sec_.nodes[c]);
     const Index base = add_inner_nodes(level_[c], p, n_ + edge_id_.at(std::minmax(c, f)));
     rung_.emplace(key, base);
     return base;
@@ -146,51 +147,45 @@ class Sweeper {
       }
       const int m = 2 * merged_index_[l][c];
       const int fi = fine_of(l, c);
-      auto fine = [&](int n, int k) { return id(n, fi + k); };
-      if (ql.kind == QuadLevels::Kind::Edge) {
-        // Rungs r = 0, 1 join coarse c_r to fine f_r; the 2D template in (s, depth).
-        const int k = ql.k;
-        const int cn[2] = {qd[k], qd[(k + 1) % 4]}, fn[2] = {qd[(k + 3) % 4], qd[(k + 2) % 4]};
-        std::array<std::array<Index, 8>, 2> t;  // [rung][A B C D E F P Q]
-        for (int r = 0; r < 2; ++r) {
-          const Index pq = rung(cn[r], fn[r]) + m;
-          t[r] = {id(cn[r], c), id(cn[r], c + 1), fine(fn[r], 3), fine(fn[r], 0), fine(fn[r], 1), fine(fn[r], 2), pq,
-                  pq + 1};
+      auto node = [&](const std::pair<int, int>& v) -> Index {
+        const auto [pt, pos] = v;
+        if (pt < 4) {
+          const int n = qd[pt];
+          if (level_[n] < l) return id(n, fi + pos);
+          return id(n, pos == 0 ? c : c + 1);  // coarse corners exist at the ends only
         }
-        enum { A, B, C, D, E, F, P, Q };
-        static constexpr int kQuads[4][4] = {{A, P, E, D}, {P, Q, F, E}, {Q, B, C, F}, {A, B, Q, P}};
-        for (const auto& p : kQuads) {
-          emit({t[1][p[0]], t[1][p[1]], t[1][p[2]], t[1][p[3]], t[0][p[0]], t[0][p[1]], t[0][p[2]], t[0][p[3]]}, q,
-               s_lo, s_hi);
-        }
-        continue;
+        const Index base = pt == kDiagonalPoint ? diagonal(q, ql) : rung(qd[pt - 4], qd[fine_end(ql, pt - 4)]);
+        return base + m + (pos - 1);
+      };
+      for (const TemplateHex& th : template_hexes(ql)) {
+        std::array<Index, 8> h;
+        for (int v = 0; v < 8; ++v) h[v] = node(th[v]);
+        emit(h, q, s_lo, s_hi);
       }
-      // Corner template: fine node nf, its neighbours r1 (next) and r2 (previous),
-      // opposite node cc; in the quad's bilinear coordinates nf = (1, 1).
-      const int k = ql.k;
-      const int nf = qd[k], r1 = qd[(k + 1) % 4], cc = qd[(k + 2) % 4], r2 = qd[(k + 3) % 4];
-      const Index p1 = rung(r1, nf) + m, p2 = rung(r2, nf) + m;
-      const Index mm = corner(q, cc, r1, r2, nf) + m;
-      const Index C0 = id(cc, c), C3 = id(cc, c + 1), R10 = id(r1, c), R13 = id(r1, c + 1), R20 = id(r2, c),
-                  R23 = id(r2, c + 1);
-      const Index N0 = fine(nf, 0), N1 = fine(nf, 1), N2 = fine(nf, 2), N3 = fine(nf, 3);
-      const Index P1 = p1, Q1 = p1 + 1, P2 = p2, Q2 = p2 + 1, M1 = mm, M2 = mm + 1;
-      emit({M1, P2, N1, P1, M2, Q2, N2, Q1}, q, s_lo, s_hi);
-      emit({C0, R20, N0, R10, M1, P2, N1, P1}, q, s_lo, s_hi);
-      emit({M2, Q2, N2, Q1, C3, R23, N3, R13}, q, s_lo, s_hi);
-      emit({C0, C3, M2, M1, R10, R13, Q1, P1}, q, s_lo, s_hi);
-      emit({R20, R23, Q2, P2, C0, C3, M2, M1}, q, s_lo, s_hi);
     }
   }
 
-  // First inner node of the diagonal of corner quad q (bilinear point (f, f), f = kInnerFraction,
-  // with the fine node at (1, 1)).
-  Index corner(int q, int cc, int r1, int r2, int nf) {
+  // Quad corner at the fine end of the rung starting at coarse corner i.
+  static int fine_end(const QuadLevels& ql, int i) {
+    if (ql.kind == QuadLevels::Kind::Corner) return ql.k;
+    return i == ql.k ? (ql.k + 3) % 4 : (ql.k + 2) % 4;
+  }
+  // Fraction of rung (coarse c, fine f) from c to its inner nodes.
+  double fraction(int c, int f) const {
+    return rung_fraction_at(in_.place, sec_.nodes[c], sec_.nodes[f], lv_.nominal[level_[f]]);
+  }
+
+  // First inner node of the diagonal of corner quad q (template_points).
+  Index diagonal(int q, const QuadLevels& ql) {
     const auto it = corner_.find(q);
     if (it != corner_.end()) return it->second;
-    constexpr double f = kInnerFraction;
-    const Vec2 p = (1 - f) * (1 - f) * sec_.nodes[cc] + f * (1 - f) * (sec_.nodes[r1] + sec_.nodes[r2]) + f * f * sec_.nodes[nf];
-    const Index base = add_inner_nodes(level_[cc], p, -1);
+    const auto& qd = sec_.quads[q];
+    std::array<Vec2, 4> corners;
+    std::array<double, 4> f{};
+    for (int i = 0; i < 4; ++i) corners[i] = sec_.nodes[qd[i]];
+    for (int i : {(ql.k + 1) % 4, (ql.k + 3) % 4}) f[i] = fraction(qd[i], qd[ql.k]);
+    const Vec2 p = template_points(corners, ql, f)[kDiagonalPoint];
+    const Index base = add_inner_nodes(level_[qd[(ql.k + 2) % 4]], p, -1);
     corner_.emplace(q, base);
     return base;
   }

@@ -4,8 +4,9 @@
 // transition quad (finer nodes on one edge or one corner) becomes, per merged cell,
 // the edge template (4 hexahedra: the 2D 3-to-1 pattern in the (sweep, depth) plane
 // extruded across the quad) or the corner template (5 hexahedra); both put their
-// inner nodes on the quad's rungs (edges joining a coarse to a fine node) at kInnerFraction of
-// the way to the fine node, and the corner template one more pair on the diagonal.
+// inner nodes on the quad's rungs (edges joining a coarse to a fine node) about one
+// fine sweep cell from the coarse node (rung_fraction, transition_templates.hpp), and
+// the corner template one more pair inside the quad.
 //
 // Numbering (for memory locality in the solver): the nodes of section node 0 at
 // every position of its level, then those of node 1, ...; then the rung and corner
