@@ -77,4 +77,16 @@ void edge_range(const HexPoints& p, double& min_edge, double& max_edge) {
   }
 }
 
+double characteristic_length(const HexPoints& p) {
+  double amax = 0;
+  for (int f = 0; f < 6; ++f) amax = std::max(amax, face_area(p, f));
+  return hex_volume(p) / amax;
+}
+
+double min_scaled_jacobian(const HexPoints& p) {
+  double m = 2;
+  for (int c = 0; c < 8; ++c) m = std::min(m, corner_scaled_jacobian(p, c));
+  return m;
+}
+
 }  // namespace rw::mesh

@@ -21,6 +21,10 @@ double corner_scaled_jacobian(const HexPoints& p, int c);
 double hex_volume(const HexPoints& p);
 // Area of a (possibly warped) quad face: half the norm of the diagonal cross product.
 double face_area(const HexPoints& p, int face);
+// Volume / largest face area: the explicit time-step length of the element.
+double characteristic_length(const HexPoints& p);
+// Smallest corner scaled Jacobian.
+double min_scaled_jacobian(const HexPoints& p);
 void edge_range(const HexPoints& p, double& min_edge, double& max_edge);
 
 }  // namespace rw::mesh

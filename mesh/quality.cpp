@@ -45,9 +45,7 @@ void check_element_quality(TrackModelMesh& m) {
       q.max_aspect_ratio = hi / lo;
       q.max_aspect_ratio_element = static_cast<Index>(e);
     }
-    double amax = 0;
-    for (int f = 0; f < 6; ++f) amax = std::max(amax, face_area(p, f));
-    const double lc = hex_volume(p) / amax;
+    const double lc = characteristic_length(p);
     if (lc < q.min_characteristic_length_m) {
       q.min_characteristic_length_m = lc;
       q.min_characteristic_length_element = static_cast<Index>(e);
