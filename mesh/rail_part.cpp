@@ -68,7 +68,15 @@ RailPart build_rail_part(const TrackModelParams& p, const RailSection& s, double
     rules.same_level.back().push_back(sec.quads[te.quad][te.local]);
     rules.same_level.back().push_back(sec.quads[te.quad][(te.local + 1) % 4]);
   }
-  rules.sweep_size = [&](int l, int) { return r.levels.nominal[l]; };
+  // The weld offset fades with depth (smooth quadratic): 1 on the crown, 0 from the
+  // decay depth down, so crown nodes follow z(x) exactly.
+  auto place = [&](const Vec2& q, double x) {
+    const Vec2 laid = lay_rail_point(q.x(), q.y(), cant);
+    const double t = std::max(0.0, 1.0 - depth(q) / p.weld.decay_depth_m);
+    return std::array<double, 3>{x, laid.x(), laid.y() + t * t * weld(x)};
+  };
+  rules.levels = &r.levels;
+  rules.place = place;
   rules.min_length = kTemplateLengthFraction * m.contact_size_m;
   r.node_level = section_node_levels(sec, rules);
 
@@ -76,13 +84,8 @@ RailPart build_rail_part(const TrackModelParams& p, const RailSection& s, double
   in.section = &sec;
   in.levels = &r.levels;
   in.node_level = &r.node_level;
-  // The weld offset fades with depth (smooth quadratic): 1 on the crown, 0 from the
-  // decay depth down, so crown nodes follow z(x) exactly.
-  in.place = [&](const Vec2& q, double x) {
-    const Vec2 laid = lay_rail_point(q.x(), q.y(), cant);
-    const double t = std::max(0.0, 1.0 - depth(q) / p.weld.decay_depth_m);
-    return std::array<double, 3>{x, laid.x(), laid.y() + t * t * weld(x)};
-  };
+  in.place = place;
+  in.min_gap = rules.min_length;
   in.classify = [&](int, double lo, double hi) {
     const double xm = 0.5 * (lo + hi);
     const bool in_weld = xm > -half_band && xm < half_band;

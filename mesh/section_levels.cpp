@@ -1,8 +1,13 @@
 #include "mesh/section_levels.hpp"
 
+#include "mesh/hex_geometry.hpp"
 #include "mesh/mesh_error.hpp"
+#include "mesh/transition_templates.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
 
 namespace rw::mesh {
 namespace {
@@ -29,6 +34,111 @@ bool valid_mask(int mask) {
   return bits == 0 || bits == 1 || (bits == 2 && mask != 0b0101 && mask != 0b1010);
 }
 
+// The merged cells of each level that differ in shape: their four fine positions
+// (distinct triples of fine cell sizes; the sweeps are translation or rotation
+// invariant apart from the weld's small offset).
+std::vector<std::vector<std::array<double, 4>>> distinct_merged_cells(const SweepLevels& lv) {
+  std::vector<std::vector<std::array<double, 4>>> out(lv.count());
+  for (int l = 1; l < lv.count(); ++l) {
+    const SweepLevel& L = lv.level[l];
+    const SweepLevel& F = lv.level[l - 1];
+    const int cf = F.cells();
+    const double period = F.s.back() - F.s.front();
+    auto pos = [&](int t) { return t <= cf ? F.s[t] : F.s[t - cf] + period; };
+    std::map<std::array<long long, 3>, std::array<double, 4>> seen;
+    for (int c = 0; c < L.cells(); ++c) {
+      if (!L.merged[c]) continue;
+      const int f = L.fine_index[c];
+      const std::array<double, 4> sp{pos(f), pos(f + 1), pos(f + 2), pos(f + 3)};
+      std::array<long long, 3> key;
+      for (int k = 0; k < 3; ++k) key[k] = std::llround((sp[k + 1] - sp[k]) * 1e9);
+      seen.emplace(key, sp);
+    }
+    for (const auto& kv : seen) out[l].push_back(kv.second);
+  }
+  return out;
+}
+
+// Measures the template elements a transition quad would get (transition_templates.hpp)
+// against those of its plain fine hexahedra; results cached per quad and pattern.
+class TemplateShapes {
+ public:
+  TemplateShapes(const SectionMesh& s, const LevelRules& r)
+      : s_(s), r_(r), cells_(distinct_merged_cells(*r.levels)) {}
+
+  enum class Verdict { Good, Refine, Coarsen };
+  Verdict verdict(int q, const std::vector<int>& lv) const {
+    const auto& quad = s_.quads[q];
+    const QuadLevels ql = classify_quad(quad, lv);
+    const auto key = std::make_tuple(q, static_cast<int>(ql.kind), ql.level, ql.k);
+    const auto it = cache_.find(key);
+    if (it != cache_.end()) return it->second;
+    const Verdict v = measure(q, ql);
+    cache_.emplace(key, v);
+    return v;
+  }
+
+ private:
+  HexPoints hex(const std::array<std::pair<Vec2, double>, 8>& v) const {
+    HexPoints h;
+    for (int k = 0; k < 8; ++k) h[k] = r_.place(v[k].first, v[k].second);
+    if (r_.reversed) {
+      for (int k = 0; k < 4; ++k) std::swap(h[k], h[k + 4]);
+    }
+    return h;
+  }
+
+  Verdict measure(int q, const QuadLevels& ql) const {
+    const auto& quad = s_.quads[q];
+    const int l = ql.level;
+    std::array<Vec2, 4> c;
+    for (int i = 0; i < 4; ++i) c[i] = s_.nodes[quad[i]];
+    std::array<double, 4> f{};
+    const std::vector<TemplateHex> hexes = template_hexes(ql);
+    double shortest_rung = 1e300, h = 0;  // h: the finer level's sweep cell at the rungs [m]
+    for (const TemplateHex& th : hexes) {
+      for (const auto& [pt, pos] : th) {
+        if (pt < 4 || pt == kDiagonalPoint) continue;
+        const int i = pt - 4;
+        const Vec2& fine = c[rung_fine_corner(ql, i)];
+        const double ds = r_.levels->merged_fine_size[l];
+        f[i] = rung_fraction_at(r_.place, c[i], fine, ds, r_.min_length);
+        shortest_rung = std::min(shortest_rung, (fine - c[i]).norm());
+        h = std::max(h, sweep_length(r_.place, 0.5 * (c[i] + fine), ds));
+      }
+    }
+    const std::array<Vec2, 9> pts = template_points(c, ql, f);
+    double t_sj = 2, t_lc = 1e300, p_sj = 2, p_lc = 1e300;
+    for (const std::array<double, 4>& sp : cells_[l]) {
+      for (const TemplateHex& th : hexes) {
+        std::array<std::pair<Vec2, double>, 8> v;
+        for (int k = 0; k < 8; ++k) v[k] = {pts[th[k].first], sp[th[k].second]};
+        const HexPoints hx = hex(v);
+        t_sj = std::min(t_sj, min_scaled_jacobian(hx));
+        t_lc = std::min(t_lc, characteristic_length(hx));
+      }
+      for (int j = 0; j < 3; ++j) {
+        const HexPoints hx = hex({{{c[0], sp[j]}, {c[1], sp[j]}, {c[2], sp[j]}, {c[3], sp[j]}, {c[0], sp[j + 1]},
+                                  {c[1], sp[j + 1]}, {c[2], sp[j + 1]}, {c[3], sp[j + 1]}}});
+        p_sj = std::min(p_sj, min_scaled_jacobian(hx));
+        p_lc = std::min(p_lc, characteristic_length(hx));
+      }
+    }
+    if (t_lc < std::min(r_.min_length, 0.5 * p_lc)) return Verdict::Refine;
+    if (t_sj >= std::min(kMinTemplateJacobian, p_sj)) return Verdict::Good;
+    // A poor scaled Jacobian: refining moves the transition to quads that are larger
+    // relative to the finer sweep cells, which helps when a rung is shorter than those
+    // cells; when the cells are short (the circumference near the axle) the coarser
+    // level's cells, three times longer, make better templates.
+    return shortest_rung < h ? Verdict::Refine : Verdict::Coarsen;
+  }
+
+  const SectionMesh& s_;
+  const LevelRules& r_;
+  const std::vector<std::vector<std::array<double, 4>>> cells_;
+  mutable std::map<std::tuple<int, int, int, int>, Verdict> cache_;
+};
+
 }  // namespace
 
 SurfaceLayer surface_layer_for(const MeshControls& m) {
@@ -52,6 +162,7 @@ QuadLevels classify_quad(const std::array<int, 4>& q, const std::vector<int>& lv
 }
 
 std::vector<int> section_node_levels(const SectionMesh& s, const LevelRules& rules) {
+  const TemplateShapes shapes(s, rules);
   const std::vector<int>& quad_level = rules.quad_level;
   const std::vector<char>& exact = rules.exact;
   std::vector<int> lv(s.nodes.size(), 1 << 20);
@@ -82,6 +193,7 @@ std::vector<int> section_node_levels(const SectionMesh& s, const LevelRules& rul
     }
   }
   // Refine what is left (and the same-level groups).
+  std::vector<char> coarsened(s.nodes.size(), 0);
   changed = true;
   while (changed) {
     changed = false;
@@ -100,16 +212,17 @@ std::vector<int> section_node_levels(const SectionMesh& s, const LevelRules& rul
       } else if (!valid_mask(p.mask)) {
         for (int n : q) if (lv[n] > p.level - 1) move(n, p.level - 1);
       } else if (p.mask != 0) {
-        // Rungs: edges joining a fine and a coarse node.
-        double shortest = 1e300;
-        for (int k = 0; k < 4; ++k) {
-          const int a = q[k], b = q[(k + 1) % 4];
-          if ((lv[a] < p.level) != (lv[b] < p.level)) shortest = std::min(shortest, (s.nodes[a] - s.nodes[b]).norm());
-        }
-        const double thin = __builtin_popcount(static_cast<unsigned>(p.mask)) == 1 ? kCornerThinness : kEdgeThinness;
-        const double need = std::max(kMinRungRatio * rules.sweep_size(p.level - 1, static_cast<int>(qi)), rules.min_length / thin);
-        if (shortest < need) {
+        const TemplateShapes::Verdict v = shapes.verdict(static_cast<int>(qi), lv);
+        if (v == TemplateShapes::Verdict::Refine) {
           for (int n : q) if (lv[n] > p.level - 1) move(n, p.level - 1);
+        } else if (v == TemplateShapes::Verdict::Coarsen) {
+          // Once per node (the refining rules may take it back): no cycles.
+          for (int n : q) {
+            if (lv[n] < p.level && !fixed[n] && !coarsened[n]) {
+              coarsened[n] = 1;
+              move(n, p.level);
+            }
+          }
         }
       }
     }

@@ -8,7 +8,9 @@
 #include "mesh/grading.hpp"
 #include "mesh/params.hpp"
 #include "mesh/section_mesh.hpp"
+#include "mesh/sweep_levels.hpp"
 
+#include <array>
 #include <functional>
 #include <vector>
 
@@ -24,8 +26,9 @@ struct QuadLevels {
 // Classifies quad q; throws MeshError (internal) for a pattern that is not valid.
 QuadLevels classify_quad(const std::array<int, 4>& quad, const std::vector<int>& node_level);
 
-// Shape of the 3-to-1 templates (swept_part.hpp) with inner nodes at kInnerFraction
-// of each rung from its coarse node, measured on a square quad of side a swept over
+// Estimated shape of the 3-to-1 templates (swept_part.hpp), used to size the
+// running-surface layer; the level assignment measures the real ones. With inner
+// nodes at kInnerFraction of each rung from its coarse node, measured on a square quad of side a swept over
 // fine cells h (a <= 1.5 h): the smallest element's V / A_max (the explicit step
 // length) is ~kEdgeThinness a for the edge template and ~kCornerThinness a for the
 // corner template, the smallest scaled Jacobian >= 0.51 (edge) and 0.45 (corner)
@@ -33,6 +36,7 @@ QuadLevels classify_quad(const std::array<int, 4>& quad, const std::vector<int>&
 inline constexpr double kInnerFraction = 0.6;
 // Smallest rung fraction of the inner nodes (rung_fraction, transition_templates.hpp).
 inline constexpr double kMinInnerFraction = 0.1;
+inline constexpr double kMaxInnerFraction = 0.8;
 inline constexpr double kEdgeThinness = 0.4;
 inline constexpr double kCornerThinness = 0.33;
 // Shortest rung, relative to the finer level's sweep size, of a transition quad.
@@ -54,18 +58,30 @@ struct LevelRules {
   std::vector<int> quad_level;
   std::vector<char> exact;
   std::vector<std::vector<int>> same_level;  // node groups that end at one level
-  // Nominal sweep size of a level at a quad [m] (the wheel: scaled by the radius).
-  std::function<double(int level, int quad)> sweep_size;
+  // The sweep and its placement (as SweepInput): the transition templates are
+  // measured where they will be built.
+  const SweepLevels* levels = nullptr;
+  std::function<std::array<double, 3>(const Vec2& p, double s)> place;
+  bool reversed = false;
   double min_length = 0;  // smallest V / A_max the templates may have [m]
 };
+
+// Smallest scaled Jacobian asked of a transition template (or that of the plain
+// fine hexahedra of its quad when those are worse).
+inline constexpr double kMinTemplateJacobian = 0.32;
 
 // Node levels: each node takes the finest level of its quads. Invalid quads (levels
 // more than one apart, finer nodes neither one corner nor one edge) are first
 // repaired by moving preference-only nodes to the coarser level (so that a few small
 // quads do not spread a fine level over the section), then by moving nodes to the
-// finer level. A transition quad with a rung (edge from a coarse to a fine node)
-// shorter than kMinRungRatio x the finer sweep size or than min_length / thinness
-// gets the finer level: the transition moves outward to larger quads.
+// finer level. Then each transition quad's template elements are built where they
+// will be (rules.place, every distinct merged cell of its level) and compared with
+// the quad's plain fine hexahedra: a V / A_max below min_length and below half the
+// plain ones', or a scaled Jacobian below kMinTemplateJacobian and the plain ones'
+// with a rung shorter than the fine sweep cells, gives the quad the finer level (the
+// transition moves to other quads); a poor scaled Jacobian with rungs longer than
+// the cells (short cells near the axle) moves its finer nodes, once each, to the
+// coarser level.
 std::vector<int> section_node_levels(const SectionMesh& section, const LevelRules& rules);
 
 }  // namespace rw::mesh

@@ -59,6 +59,7 @@ SweepLevels build_sweep_levels(std::vector<double> s0, bool periodic, double nom
   out.periodic = periodic;
   out.level.push_back({std::move(s0), {}, {}});
   out.nominal.push_back(nominal_size);
+  out.merged_fine_size.push_back(0);
   for (double limit : limits) {
     const SweepLevel& fine = out.level.back();
     std::vector<char> locked(fine.s.size(), 0);
@@ -67,8 +68,20 @@ SweepLevels build_sweep_levels(std::vector<double> s0, bool periodic, double nom
     }
     SweepLevel next = coarsen(fine, periodic, limit, locked);
     if (next.cells() == fine.cells() || next.cells() < 3) break;
+    double lo = 1e300, hi = 0;
+    for (int c = 0; c < next.cells(); ++c) {
+      if (!next.merged[c]) continue;
+      for (int k = 0; k < 3; ++k) {
+        const int t = next.fine_index[c] + k;
+        const int w = t % fine.cells();
+        const double size = fine.s[w + 1] - fine.s[w];
+        lo = std::min(lo, size);
+        hi = std::max(hi, size);
+      }
+    }
     out.level.push_back(std::move(next));
     out.nominal.push_back(out.nominal.back() * 3);
+    out.merged_fine_size.push_back(std::sqrt(lo * hi));
   }
   return out;
 }

@@ -25,6 +25,10 @@ struct SweepLevels {
   std::vector<SweepLevel> level;  // level[0] is the finest
   // Nominal cell size of each level along the rolling path [m] (path size times 3^l).
   std::vector<double> nominal;
+  // Level l > 0: geometric mean of the smallest and largest cell of level l - 1 inside
+  // the merged cells of level l [m] (a triple may join cells of different sizes); the
+  // templates' inner nodes are placed for it. Entry 0 unused.
+  std::vector<double> merged_fine_size;
   int count() const { return static_cast<int>(level.size()); }
   // Nodes of a level: cells (periodic) or cells + 1 (open).
   int nodes(int l) const { return level[l].cells() + (periodic ? 0 : 1); }

@@ -154,7 +154,7 @@ class Sweeper {
           if (level_[n] < l) return id(n, fi + pos);
           return id(n, pos == 0 ? c : c + 1);  // coarse corners exist at the ends only
         }
-        const Index base = pt == kDiagonalPoint ? diagonal(q, ql) : rung(qd[pt - 4], qd[fine_end(ql, pt - 4)]);
+        const Index base = pt == kDiagonalPoint ? diagonal(q, ql) : rung(qd[pt - 4], qd[rung_fine_corner(ql, pt - 4)]);
         return base + m + (pos - 1);
       };
       for (const TemplateHex& th : template_hexes(ql)) {
@@ -165,14 +165,9 @@ class Sweeper {
     }
   }
 
-  // Quad corner at the fine end of the rung starting at coarse corner i.
-  static int fine_end(const QuadLevels& ql, int i) {
-    if (ql.kind == QuadLevels::Kind::Corner) return ql.k;
-    return i == ql.k ? (ql.k + 3) % 4 : (ql.k + 2) % 4;
-  }
   // Fraction of rung (coarse c, fine f) from c to its inner nodes.
   double fraction(int c, int f) const {
-    return rung_fraction_at(in_.place, sec_.nodes[c], sec_.nodes[f], lv_.nominal[level_[f]]);
+    return rung_fraction_at(in_.place, sec_.nodes[c], sec_.nodes[f], lv_.merged_fine_size[level_[c]], in_.min_gap);
   }
 
   // First inner node of the diagonal of corner quad q (template_points).

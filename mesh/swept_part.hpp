@@ -32,6 +32,7 @@ struct SweepInput {
   // true when (section first coordinate, second coordinate, s) is left-handed: each
   // hexahedron then takes its larger-s face first, so that its Jacobian is positive.
   bool reversed = false;
+  double min_gap = 0;  // rung inner nodes' least distance from the fine node (rung_fraction) [m]
   // Global position of the section point p at sweep position s.
   std::function<std::array<double, 3>(const Vec2& p, double s)> place;
   // Part and material of a hexahedron from its section quad and the sweep range of

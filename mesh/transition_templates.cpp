@@ -36,15 +36,24 @@ std::vector<TemplateHex> template_hexes(const QuadLevels& ql) {
   return out;
 }
 
-double rung_fraction(double rung_length, double h) {
-  return std::clamp(h / rung_length, kMinInnerFraction, kInnerFraction);
+int rung_fine_corner(const QuadLevels& ql, int i) {
+  if (ql.kind == QuadLevels::Kind::Corner) return ql.k;
+  return i == ql.k ? (ql.k + 3) % 4 : (ql.k + 2) % 4;
 }
 
-double rung_fraction_at(const PlaceFn& place, const Vec2& coarse, const Vec2& fine, double ds) {
-  const Vec2 mid = 0.5 * (coarse + fine);
-  const auto a = place(mid, 0.0), b = place(mid, ds);
-  const double h = std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) + (b[2] - a[2]) * (b[2] - a[2]));
-  return rung_fraction((fine - coarse).norm(), h);
+double rung_fraction(double rung_length, double h, double min_gap) {
+  const double f = std::max(h / rung_length, kMinInnerFraction);
+  if (f <= kInnerFraction) return f;
+  return std::clamp(1 - 2 * min_gap / rung_length, kInnerFraction, std::min(f, kMaxInnerFraction));
+}
+
+double sweep_length(const PlaceFn& place, const Vec2& p, double ds) {
+  const auto a = place(p, 0.0), b = place(p, ds);
+  return std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+}
+
+double rung_fraction_at(const PlaceFn& place, const Vec2& coarse, const Vec2& fine, double ds, double min_gap) {
+  return rung_fraction((fine - coarse).norm(), sweep_length(place, 0.5 * (coarse + fine), ds), min_gap);
 }
 
 std::array<Vec2, 9> template_points(const std::array<Vec2, 4>& c, const QuadLevels& ql, const std::array<double, 4>& f) {

@@ -27,18 +27,26 @@ using TemplateHex = std::array<std::pair<int, int>, 8>;
 // The hexahedra of quad levels ql (Edge: 4, Corner: 5; none for Regular).
 std::vector<TemplateHex> template_hexes(const QuadLevels& ql);
 
+// Quad corner at the fine end of the rung starting at coarse corner i.
+int rung_fine_corner(const QuadLevels& ql, int i);
+
 // Fraction of a rung's length from its coarse node to its inner point: the inner
 // point sits about one fine sweep cell h from the coarse node, so that the template
 // quads next to the coarse node have angles near 45 degrees in the (sweep, rung)
-// plane, between kMinInnerFraction and kInnerFraction of the rung.
-double rung_fraction(double rung_length, double h);
+// plane, between kMinInnerFraction and kInnerFraction of the rung; up to
+// kMaxInnerFraction for cells longer than the rung while the inner point stays
+// min_gap from the fine node (the template layer between them is that thin).
+double rung_fraction(double rung_length, double h, double min_gap);
 
 // Global position of section point p at sweep position s (SweepInput::place).
 using PlaceFn = std::function<std::array<double, 3>(const Vec2& p, double s)>;
 
+// Length in space of the sweep step 0 -> ds at section point p [m].
+double sweep_length(const PlaceFn& place, const Vec2& p, double ds);
+
 // rung_fraction of the rung coarse -> fine for a fine sweep cell of nominal size ds
 // (sweep coordinate), measured in space at the rung's midpoint.
-double rung_fraction_at(const PlaceFn& place, const Vec2& coarse, const Vec2& fine, double ds);
+double rung_fraction_at(const PlaceFn& place, const Vec2& coarse, const Vec2& fine, double ds, double min_gap);
 
 // Section positions of the template points 0..8 of a transition quad (corners
 // `corner`, counter-clockwise) with the rung fractions f[i] (index of the coarse

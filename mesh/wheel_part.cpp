@@ -107,7 +107,13 @@ WheelPart build_wheel_part(const TrackModelParams& p, const TreadProfile& tread,
     const int sized = coarsest_level_for(levels, std::sqrt(quad_area(sec, static_cast<int>(q))), pc.y() / R0);
     rules.quad_level[q] = contact ? 0 : (sec.quad_block[q] == kRim ? std::min(1, levels.count() - 1) : std::max(1, sized));
   }
-  rules.sweep_size = [&](int l, int q) { return levels.nominal[l] * quad_centroid(sec, q).y() / R0; };
+  auto place = [&](const Vec2& q, double s) {
+    const double th = s / R0;
+    return std::array<double, 3>{c[0] + q.y() * std::sin(th), c[1] + q.x(), c[2] - q.y() * std::cos(th)};
+  };
+  rules.levels = &levels;
+  rules.place = place;
+  rules.reversed = true;  // (a, r, -theta) is right-handed
   rules.min_length = kTemplateLengthFraction * m.contact_size_m;
   out.node_level = section_node_levels(sec, rules);
 
@@ -115,11 +121,9 @@ WheelPart build_wheel_part(const TrackModelParams& p, const TreadProfile& tread,
   in.section = &sec;
   in.levels = &levels;
   in.node_level = &out.node_level;
-  in.reversed = true;  // (a, r, -theta) is right-handed
-  in.place = [&](const Vec2& q, double s) {
-    const double th = s / R0;
-    return std::array<double, 3>{c[0] + q.y() * std::sin(th), c[1] + q.x(), c[2] - q.y() * std::cos(th)};
-  };
+  in.reversed = rules.reversed;
+  in.place = place;
+  in.min_gap = rules.min_length;
   in.classify = [](int, double, double) { return std::make_pair(Index{kPartWheel}, Index{kWheelSteel}); };
   SweptPart sw = sweep_section(in);
   out.mesh = std::move(sw.mesh);
