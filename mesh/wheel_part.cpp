@@ -45,7 +45,16 @@ WheelPart build_wheel_part(const TrackModelParams& p, const TreadProfile& tread,
   field.max_size = std::min({m.coarse_size_m, 2 * m.section_size_m, max_arc});
   field.ratio = m.grading_ratio;
   field.zones.push_back({-m.path_margin_m, run + m.path_margin_m, m.path_size_m});
-  if (f1 > f0) field.zones.push_back({f0, f1, m.contact_size_m});
+  // s is the arc length at R0: the fine arc's cells are scaled so that the tread
+  // edges stay within the contact size up to the largest tread radius in the band.
+  const double bw = m.fine_band_half_width_m;
+  const double band_lo = std::min(0.0, contact_a) - bw, band_hi = std::max(0.0, contact_a) + bw;
+  double r_band = R0;
+  for (int k = 0; k <= 64; ++k) {
+    const double a = std::clamp(band_lo + (band_hi - band_lo) * k / 64, tread.a_front(), tread.a_back());
+    r_band = std::max(r_band, R0 + tread.offset(a));
+  }
+  if (f1 > f0) field.zones.push_back({f0, f1, m.contact_size_m * R0 / r_band});
   out.fine_arc_begin = f0 / R0;
   out.fine_arc_end = f1 / R0;
   out.path_arc_begin = -m.path_margin_m / R0;
@@ -68,8 +77,6 @@ WheelPart build_wheel_part(const TrackModelParams& p, const TreadProfile& tread,
   const int n_rows = std::max(2, static_cast<int>(std::ceil((r_in - w.hub_outer_radius_m) / m.section_size_m - 1e-9)));
   for (int k = 0; k <= n_rows; ++k) rows.push_back(w.hub_outer_radius_m + (r_in - w.hub_outer_radius_m) * k / n_rows);
   rows.back() = r_in;
-  const double bw = m.fine_band_half_width_m;
-  const double band_lo = std::min(0.0, contact_a) - bw, band_hi = std::max(0.0, contact_a) + bw;
   const SurfaceLayer layer = surface_layer_for(m);
   out.section = mesh_wheel_section(
       g, {m.contact_size_m, m.section_size_m, m.grading_ratio, band_lo, band_hi, contact_a, m.fine_depth_m, layer},
