@@ -91,7 +91,16 @@ void validate(const TrackModelParams& p) {
            "at most a tenth of the " + rail.name + " rail head width (" + std::to_string(head) +
                " m): the head's mapped blocks need several elements across the crown and the jaws");
   }
-  if (m.path_size_m < m.contact_size_m) c.fail("mesh.path_size_m", m.path_size_m, ">= mesh.contact_size_m");
+  // The rolled path is meshed at about the contact size (presets: 1.25 x). At 2 x
+  // the wheel's polygon ripple path^2 / 8R is <= 62 um (contact size <= 7.3 mm, a
+  // tenth of the head), a fraction of the weld depths it must not mask; larger
+  // paths also make the transition row under the path (>= half the path size) too
+  // tall for thin rims (4.3 x threw on a 52 mm rim).
+  if (m.path_size_m < m.contact_size_m || m.path_size_m > kMaxPathToContact * m.contact_size_m) {
+    c.fail("mesh.path_size_m", m.path_size_m,
+           "in [mesh.contact_size_m, " + std::to_string(static_cast<int>(kMaxPathToContact)) + " x mesh.contact_size_m] = [" +
+               std::to_string(m.contact_size_m) + ", " + std::to_string(kMaxPathToContact * m.contact_size_m) + "] m");
+  }
   if (m.coarse_size_m < m.path_size_m) c.fail("mesh.coarse_size_m", m.coarse_size_m, ">= mesh.path_size_m");
   if (m.section_size_m < m.contact_size_m) c.fail("mesh.section_size_m", m.section_size_m, ">= mesh.contact_size_m");
   if (m.path_depth_m > 0.5 * rail.head_height * 1e-3) {

@@ -112,6 +112,9 @@ struct TrackModelParams {
 // (1.5 mm contact elements). Throws MeshError for an unknown name.
 MeshControls mesh_preset(std::string_view name);
 
+// Largest mesh.path_size_m / mesh.contact_size_m that validate() accepts.
+inline constexpr double kMaxPathToContact = 2.0;
+
 // Checks every parameter; throws MeshError naming the first invalid one.
 void validate(const TrackModelParams& p);
 

@@ -70,7 +70,7 @@ TEST(Quality, RandomValidParameters) {
     TrackModelParams p;
     p.mesh = mesh_preset("coarse");
     p.mesh.contact_size_m = uni(4e-3, 7e-3);
-    p.mesh.path_size_m = uni(p.mesh.contact_size_m, 0.03);
+    p.mesh.path_size_m = uni(p.mesh.contact_size_m, kMaxPathToContact * p.mesh.contact_size_m);
     p.mesh.section_size_m = uni(std::max(0.015, p.mesh.contact_size_m), 0.03);
     p.mesh.coarse_size_m = uni(std::max(p.mesh.path_size_m, 0.06), 0.15);
     p.mesh.grading_ratio = uni(1.15, 1.4);
@@ -135,6 +135,9 @@ TEST(Quality, RejectsImpossibleParameters) {
   p = ok;
   p.wheel.profile = "LMA";
   expect_rejected(p, "wheel.profile");
+  p = ok;
+  p.mesh.path_size_m = 2.5 * p.mesh.contact_size_m;
+  expect_rejected(p, "mesh.path_size_m");
   p = ok;
   p.mesh.grading_ratio = 1.0;
   expect_rejected(p, "mesh.grading_ratio");
