@@ -44,7 +44,7 @@ int rung_fine_corner(const QuadLevels& ql, int i) {
 double rung_fraction(double rung_length, double h, double min_gap) {
   const double f = std::max(h / rung_length, kMinInnerFraction);
   if (f <= kInnerFraction) return f;
-  return std::clamp(1 - 2 * min_gap / rung_length, kInnerFraction, std::min(f, kMaxInnerFraction));
+  return std::clamp(1 - 1.3 * min_gap / rung_length, kInnerFraction, std::min(f, kMaxInnerFraction));
 }
 
 double sweep_length(const PlaceFn& place, const Vec2& p, double ds) {

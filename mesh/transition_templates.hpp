@@ -35,7 +35,8 @@ int rung_fine_corner(const QuadLevels& ql, int i);
 // quads next to the coarse node have angles near 45 degrees in the (sweep, rung)
 // plane, between kMinInnerFraction and kInnerFraction of the rung; up to
 // kMaxInnerFraction for cells longer than the rung while the inner point stays
-// min_gap from the fine node (the template layer between them is that thin).
+// 1.3 x min_gap from the fine node (the template layer between them is about that
+// thin; 1.3 leaves room for its skew, 1.0 refined the coarse preset to 64k elements).
 double rung_fraction(double rung_length, double h, double min_gap);
 
 // Global position of section point p at sweep position s (SweepInput::place).
