@@ -66,16 +66,16 @@ class TemplateShapes {
   TemplateShapes(const SectionMesh& s, const LevelRules& r)
       : s_(s), r_(r), cells_(distinct_merged_cells(*r.levels)) {}
 
-  enum class Verdict { Good, Refine, Coarsen };
-  Verdict verdict(int q, const std::vector<int>& lv) const {
+  // True when moving the transition off quad q (giving it the finer level) is wanted.
+  bool refine(int q, const std::vector<int>& lv) const {
     const auto& quad = s_.quads[q];
     const QuadLevels ql = classify_quad(quad, lv);
     const auto key = std::make_tuple(q, static_cast<int>(ql.kind), ql.level, ql.k);
     const auto it = cache_.find(key);
     if (it != cache_.end()) return it->second;
-    const Verdict v = measure(q, ql);
-    cache_.emplace(key, v);
-    return v;
+    const bool r = measure(q, ql);
+    cache_.emplace(key, r);
+    return r;
   }
 
  private:
@@ -88,7 +88,7 @@ class TemplateShapes {
     return h;
   }
 
-  Verdict measure(int q, const QuadLevels& ql) const {
+  bool measure(int q, const QuadLevels& ql) const {
     const auto& quad = s_.quads[q];
     const int l = ql.level;
     std::array<Vec2, 4> c;
@@ -124,19 +124,18 @@ class TemplateShapes {
         p_lc = std::min(p_lc, characteristic_length(hx));
       }
     }
-    if (t_lc < std::min(r_.min_length, 0.5 * p_lc)) return Verdict::Refine;
-    if (t_sj >= std::min(kMinTemplateJacobian, p_sj)) return Verdict::Good;
+    if (t_lc < std::min(r_.min_length, 0.5 * p_lc)) return true;
     // A poor scaled Jacobian: refining moves the transition to quads that are larger
     // relative to the finer sweep cells, which helps when a rung is shorter than those
-    // cells; when the cells are short (the circumference near the axle) the coarser
-    // level's cells, three times longer, make better templates.
-    return shortest_rung < h ? Verdict::Refine : Verdict::Coarsen;
+    // cells, not when the cells are short (the circumference near the axle: refining
+    // there spread the finest level to the bore).
+    return t_sj < std::min(kMinTemplateJacobian, p_sj) && shortest_rung < h;
   }
 
   const SectionMesh& s_;
   const LevelRules& r_;
   const std::vector<std::vector<std::array<double, 4>>> cells_;
-  mutable std::map<std::tuple<int, int, int, int>, Verdict> cache_;
+  mutable std::map<std::tuple<int, int, int, int>, bool> cache_;
 };
 
 }  // namespace
@@ -193,7 +192,6 @@ std::vector<int> section_node_levels(const SectionMesh& s, const LevelRules& rul
     }
   }
   // Refine what is left (and the same-level groups).
-  std::vector<char> coarsened(s.nodes.size(), 0);
   changed = true;
   while (changed) {
     changed = false;
@@ -211,19 +209,8 @@ std::vector<int> section_node_levels(const SectionMesh& s, const LevelRules& rul
         for (int n : q) if (lv[n] > lo + 1) move(n, lo + 1);
       } else if (!valid_mask(p.mask)) {
         for (int n : q) if (lv[n] > p.level - 1) move(n, p.level - 1);
-      } else if (p.mask != 0) {
-        const TemplateShapes::Verdict v = shapes.verdict(static_cast<int>(qi), lv);
-        if (v == TemplateShapes::Verdict::Refine) {
-          for (int n : q) if (lv[n] > p.level - 1) move(n, p.level - 1);
-        } else if (v == TemplateShapes::Verdict::Coarsen) {
-          // Once per node (the refining rules may take it back): no cycles.
-          for (int n : q) {
-            if (lv[n] < p.level && !fixed[n] && !coarsened[n]) {
-              coarsened[n] = 1;
-              move(n, p.level);
-            }
-          }
-        }
+      } else if (p.mask != 0 && shapes.refine(static_cast<int>(qi), lv)) {
+        for (int n : q) if (lv[n] > p.level - 1) move(n, p.level - 1);
       }
     }
   }

@@ -78,10 +78,9 @@ inline constexpr double kMinTemplateJacobian = 0.32;
 // will be (rules.place, every distinct merged cell of its level) and compared with
 // the quad's plain fine hexahedra: a V / A_max below min_length and below half the
 // plain ones', or a scaled Jacobian below kMinTemplateJacobian and the plain ones'
-// with a rung shorter than the fine sweep cells, gives the quad the finer level (the
-// transition moves to other quads); a poor scaled Jacobian with rungs longer than
-// the cells (short cells near the axle) moves its finer nodes, once each, to the
-// coarser level.
+// with a rung shorter than the fine sweep cells (not when the cells are the short
+// ones, near the axle), gives the quad the finer level: the transition moves to
+// other quads.
 std::vector<int> section_node_levels(const SectionMesh& section, const LevelRules& rules);
 
 }  // namespace rw::mesh
