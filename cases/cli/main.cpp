@@ -9,6 +9,7 @@
 #include "cases/config/suggest.hpp"
 #include "cases/config/sweep.hpp"
 #include "cases/pictures/render_command.hpp"
+#include "cases/sweep/sweep_command.hpp"
 #include "kernels/build_info.hpp"
 #include "kernels/contact/contact_search.hpp"
 #include "render/build_info.hpp"
@@ -134,10 +135,7 @@ int run_sweep(const CommandSpec& spec, const CommandLine& cl) {
   print_notes(notes);
   fs::path out;
   if (!resolve_out_dir(spec, cl, out)) return kExitUsage;
-  std::string plan = file + ": " + std::to_string(runs.size()) + " valid runs of " + load.sweep.base_case.string() +
-                     " into " + out.string() + "/<run id>:";
-  for (const rw::SweepRun& r : runs) plan += "\n  " + r.id;
-  return not_built_yet(spec, plan);
+  return rw::sweep::sweep_command(load.sweep, runs, {out, cl.jobs, cl.threads, cl.quiet});
 }
 
 }  // namespace

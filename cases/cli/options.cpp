@@ -21,6 +21,7 @@ constexpr OptionInfo kOptions[] = {
     {kSet, "--set", "KEY=VALUE", "override a case key after the file, e.g. --set run.speed_kmh=300 (repeatable)"},
     {kThreads, "--threads", "N", "OpenMP threads per run, 1..1024 (default: all cores)"},
     {kJobs, "--jobs", "N", "runs at a time, 1..256 (default: one per core)"},
+    {kThreadsPerRun, "--threads-per-run", "N", "OpenMP threads of each run, 1..1024 (default: cores / jobs)"},
     {kQuiet, "--quiet", nullptr, "no progress output"},
     {kForce, "--force", nullptr, "overwrite results of another case in the --out folder"},
     {kResume, "--resume", nullptr, "continue from what the --out folder already holds"},
@@ -63,11 +64,14 @@ std::vector<CommandSpec> build_commands() {
        "RUN_DIR is the --out folder of a run; the pictures go to RUN_DIR/images (or --out DIR), existing ones "
        "are overwritten. See cases/pictures/README.md.",
        kOut | kQuiet | kView | kField | kAt, 1, 1, true},
-      {"sweep", "sweep SWEEP.toml [--out DIR] [--jobs N] [--threads N] [--quiet] [--force|--resume]",
+      {"sweep", "sweep SWEEP.toml [--out DIR] [--jobs N] [--threads-per-run N] [--quiet]",
        "speed x weld-depth study with fitted law and grinding recommendation",
-       "Validates the sweep file and every run it expands to (exit 2 on any error), then runs them, --jobs at "
-       "a time, each into DIR/<run id>/. The sweep file format is in cases/README.md.",
-       kOut | kJobs | kThreads | kQuiet | kForce | kResume, 1, 1, false},
+       "Validates the sweep file and every run it expands to (exit 2 on any error), then runs them as `railweld "
+       "run` processes, --jobs at a time, each into DIR/<run id>/ (log in DIR/logs/). A run whose folder already "
+       "holds a complete result of the same case is skipped, any other is redone from scratch. Then writes "
+       "DIR/sweep.csv, fit.json, images/, report.md and report.html. Exit code 1 when a run failed. The sweep "
+       "file format is in cases/README.md; cases/sweep/README.md describes the outputs.",
+       kOut | kJobs | kThreadsPerRun | kQuiet, 1, 1, true},
   };
 }
 
@@ -144,8 +148,9 @@ std::string parse_command_line(const CommandSpec& spec, const std::vector<std::s
         break;
       }
       case kThreads:
+      case kThreadsPerRun:
         out.threads = parse_count(value, 1, 1024);
-        if (!out.threads) return me + "--threads " + value + " is not a thread count (expected an integer 1..1024)";
+        if (!out.threads) return me + name + " " + value + " is not a thread count (expected an integer 1..1024)";
         break;
       case kJobs:
         out.jobs = parse_count(value, 1, 256);

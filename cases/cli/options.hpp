@@ -2,7 +2,7 @@
 // command (usage, help text, the options it takes, how many positional
 // arguments), and the parser that fills a CommandLine from argv.
 // Options: --out DIR, --set section.key=value (repeatable), --threads N,
-// --jobs N, --quiet, --force, --resume, --markdown, --json, --view NAME,
+// --jobs N, --threads-per-run N, --quiet, --force, --resume, --markdown, --json, --view NAME,
 // --field NAME, --at x=X, -h/--help;
 // "--opt=value" and "--opt value" are both accepted.
 #pragma once
@@ -28,6 +28,7 @@ enum Option : unsigned {
   kView = 1u << 9,
   kField = 1u << 10,
   kAt = 1u << 11,
+  kThreadsPerRun = 1u << 12,
 };
 
 struct CommandSpec {
@@ -45,7 +46,7 @@ struct CommandLine {
   std::vector<std::string> positional;
   std::optional<std::string> out_dir;
   std::vector<Override> overrides;  // --set, in order
-  std::optional<int> threads;
+  std::optional<int> threads;  // --threads, or --threads-per-run of a sweep
   std::optional<int> jobs;
   std::optional<std::string> view, field, at;  // railweld render
   bool quiet = false, force = false, resume = false, markdown = false, json = false, help = false;
