@@ -125,13 +125,13 @@ std::vector<GrindingVerdict> grinding_verdicts(const std::vector<RunResult>& run
                      "lies beyond the grid (add larger depths to find it).";
       } else if (checks[pass].state == DepthState::kFail) {
         v.verdict = GrindingCase::kLimitFound;
-        v.sentence = name + ": grind welds whose dip δ2 exceeds " + fmt("%g", ok.depth_mm) + " mm: " + kept +
+        v.sentence = name + ": grind welds whose short-wave bump δ2 exceeds " + fmt("%g", ok.depth_mm) + " mm: " + kept +
                      "; at " + depth_text(checks[pass].depth_mm) + " " + checks[pass].why + ".";
       } else {
         v.verdict = GrindingCase::kInsufficient;
         v.sentence = name + ": insufficient data beyond " + depth_text(ok.depth_mm) + ": " + kept + "; at " +
                      depth_text(checks[pass].depth_mm) + " the result is " + checks[pass].why +
-                     ". Until those runs complete, grind welds whose dip δ2 exceeds " + fmt("%g", ok.depth_mm) +
+                     ". Until those runs complete, grind welds whose short-wave bump δ2 exceeds " + fmt("%g", ok.depth_mm) +
                      " mm.";
       }
     }

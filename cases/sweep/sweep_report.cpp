@@ -89,7 +89,7 @@ ReportDoc build_report(const SweepConfig& sweep, const SweepResults& r) {
   doc.paragraph("Base case " + sweep.base_case.string() + "; " + std::to_string(r.runs.size()) + " runs, " +
                 std::to_string(complete) + " complete. Force limit " + fmt("%g", sweep.force_limit_kN) +
                 " kN; law fitted on the runs at V >= " + fmt("%g", sweep.fit_min_speed_kmh) +
-                " km/h. D is the weld's short-wave depth δ2 [mm], V the speed [km/h], F_max the largest vertical "
+                " km/h. D is the height δ2 of the weld's short-wave bump [mm] (MODEL.md section 3), V the speed [km/h], F_max the largest vertical "
                 "wheel/rail force of the run [kN].");
   doc.heading("Grinding recommendation");
   for (const GrindingVerdict& v : r.grinding) {

@@ -53,7 +53,7 @@ TEST(Grinding, LimitInsideTheGrid) {
   EXPECT_EQ(v[0].verdict, GrindingCase::kLimitFound);
   ASSERT_TRUE(v[0].depth_mm);
   EXPECT_DOUBLE_EQ(*v[0].depth_mm, 0.2);
-  EXPECT_TRUE(has(v[0].sentence, "250–350 km/h: grind welds whose dip δ2 exceeds 0.2 mm")) << v[0].sentence;
+  EXPECT_TRUE(has(v[0].sentence, "250–350 km/h: grind welds whose short-wave bump δ2 exceeds 0.2 mm")) << v[0].sentence;
   EXPECT_TRUE(has(v[0].sentence, "182.4 kN at 350 km/h (limit 170 kN)")) << v[0].sentence;
   EXPECT_TRUE(has(v[0].sentence, "highest peak 159.0 kN, at 350 km/h")) << v[0].sentence;  // 120 + 35 + 4
   EXPECT_EQ(v[0].evidence.size(), 3u);

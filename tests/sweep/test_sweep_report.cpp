@@ -86,7 +86,7 @@ TEST(SweepReport, TablesFitAndRecommendation) {
             std::string::npos)
       << md;
   // 250-350 km/h: 300 km/h only; F_max(0.3, 300) = 40 + 30 + 60 + 45 = 175 kN > 170.
-  EXPECT_NE(md.find("250–350 km/h: grind welds whose dip δ2 exceeds 0.2 mm"), std::string::npos) << md;
+  EXPECT_NE(md.find("250–350 km/h: grind welds whose short-wave bump δ2 exceeds 0.2 mm"), std::string::npos) << md;
   EXPECT_NE(md.find("the peak force reaches 175.0 kN at 300 km/h (limit 170 kN)"), std::string::npos) << md;
   EXPECT_NE(md.find("F_max = 40 +100 D +0.2 V +0.5 D V  (kN; D in mm, V in km/h), R = 1.0000, 9 runs"),
             std::string::npos)
