@@ -36,7 +36,7 @@ DepthCheck check_depth(const std::vector<const RunResult*>& runs, double depth, 
   for (const RunResult* r : runs) {
     c.speeds += (c.speeds.empty() ? "" : ", ") + fmt("%g", r->speed_kmh);
     if (!r->complete() || !r->max_kN || !r->contact_lost) {
-      unknown += (unknown.empty() ? "" : "; ") + r->id + " " + (r->complete() ? "lacks its force figures" : r->status);
+      unknown += (unknown.empty() ? "" : "; ") + r->id + " (" + (r->complete() ? "no force figures" : r->status) + ")";
       continue;
     }
     if (*r->max_kN > c.peak_kN || c.peak_speed == 0) {

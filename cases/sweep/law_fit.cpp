@@ -32,8 +32,8 @@ LawFit fit_law(const std::string& quantity, std::vector<FitPoint> points) {
     speeds.insert(p.speed_kmh);
   }
   if (n <= kTerms) {
-    fit.reason = std::to_string(n) + " run" + (n == 1 ? "" : "s") + " with a " + quantity +
-                 " (need at least 5 to fit 4 coefficients with standard errors)";
+    fit.reason = std::to_string(n) + " complete run" + (n == 1 ? "" : "s") + " with " + quantity +
+                 " in the speed range (need at least 5 to fit 4 coefficients with standard errors)";
     return fit;
   }
   if (depths.size() < 2 || speeds.size() < 2) {

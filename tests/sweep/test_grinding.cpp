@@ -112,7 +112,7 @@ TEST(Grinding, IncompleteRunsMakeTheDataInsufficient) {
   EXPECT_EQ(v[0].verdict, GrindingCase::kInsufficient);
   EXPECT_DOUBLE_EQ(*v[0].depth_mm, 0.1);
   EXPECT_TRUE(has(v[0].sentence, "insufficient data beyond δ2 = 0.1 mm")) << v[0].sentence;
-  EXPECT_TRUE(has(v[0].sentence, "interrupted")) << v[0].sentence;
+  EXPECT_TRUE(has(v[0].sentence, "not known: V300_D0.2 (interrupted)")) << v[0].sentence;
 
   at(t, 250, 0.1) = run(250, 0.1, 0, false, "missing");
   v = grinding_verdicts(t, {{250, 350}}, kLimit);

@@ -81,7 +81,7 @@ TEST(LawFit, JsonHoldsTheFit) {
   const auto& pts = *std::get<std::shared_ptr<pictures::JsonArray>>(fits[0].at_path("points")->v);
   EXPECT_EQ(pts.size(), 12u);
   EXPECT_EQ(std::get<bool>(fits[1].at_path("fitted")->v), false);
-  EXPECT_NE(std::get<std::string>(fits[1].at_path("reason")->v).find("0 runs"), std::string::npos);
+  EXPECT_NE(std::get<std::string>(fits[1].at_path("reason")->v).find("0 complete runs with P2"), std::string::npos);
 }
 
 }  // namespace
