@@ -19,6 +19,32 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+
+// SIGINT and SIGTERM handlers for the pool's lifetime, the previous ones restored after.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Starts one job; returns its pid, or -1 with `error` set.
@@ -47,13 +73,14 @@ pid_t spawn(const ProcessJob& job, std::string& error) {
 }  // namespace
 
 std::string ProcessOutcome::describe() const {
+  if (cancelled) return "not started (interrupted)";
   if (!started) return "could not start: " + start_error;
   if (signal) return "killed by signal " + std::to_string(signal) + " (" + strsignal(signal) + ")";
   return "exit code " + std::to_string(exit_code);
 }
 
 std::vector<ProcessOutcome> run_process_pool(const std::vector<ProcessJob>& jobs, int parallel,
-                                             const PoolObserver& observer) {
+                                             const PoolObserver& observer, bool* interrupted) {
   if (parallel < 1) throw std::invalid_argument("run_process_pool: parallel = " + std::to_string(parallel) + " (expected >= 1)");
   std::vector<ProcessOutcome> out(jobs.size());
   struct Running {
@@ -67,6 +94,8 @@ std::vector<ProcessOutcome> run_process_pool(const std::vector<ProcessJob>& jobs
   const Clock::time_point t0 = Clock::now();
   Clock::time_point last_report = t0;
   std::size_t next = 0;
+  const StopSignals stop_signals;
+  bool stopping = false;
   const auto report = [&] {
     if (!observer) return;
     status.running.clear();
@@ -81,6 +110,11 @@ std::vector<ProcessOutcome> run_process_pool(const std::vector<ProcessJob>& jobs
   };
   while (next < jobs.size() || !running.empty()) {
     bool changed = false;
+    if (g_stop_signal && !stopping) {
+      stopping = true;
+      for (const Running& r : running) kill(r.pid, SIGTERM);
+      for (; next < jobs.size(); ++next) out[next].cancelled = true;
+    }
     while (next < jobs.size() && static_cast<int>(running.size()) < parallel) {
       const std::size_t j = next++;
       std::string error;
@@ -122,6 +156,7 @@ std::vector<ProcessOutcome> run_process_pool(const std::vector<ProcessJob>& jobs
     if (changed || seconds_since(last_report) >= 1.0) report();
     if (!running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
+  if (interrupted) *interrupted = stopping;
   return out;
 }
 

@@ -5,7 +5,10 @@
 // exits non-zero or by a signal is reported in its outcome; the others go on.
 // The observer is called after every start and every end and about once a
 // second in between (progress display). Single-threaded; reaps only its own
-// children (waitpid by pid).
+// children (waitpid by pid). While it runs, SIGINT and SIGTERM are caught:
+// the running children get SIGTERM, no new job starts, the pool waits for
+// the children and returns (the previous handlers are restored, and
+// `interrupted` tells the caller).
 #pragma once
 
 #include <cstddef>
@@ -24,13 +27,14 @@ struct ProcessJob {
 
 struct ProcessOutcome {
   bool started = false;
+  bool cancelled = false;    // not started because a signal stopped the pool
   std::string start_error;   // why it could not start
   int exit_code = -1;        // when it exited
   int signal = 0;            // when a signal ended it
   double wall_s = 0;
 
   bool ok() const { return started && signal == 0 && exit_code == 0; }
-  // "exit code 1", "killed by signal 9 (Killed)", "could not start: ..."
+  // "exit code 1", "killed by signal 9 (Killed)", "could not start: ...", "not started (interrupted)"
   std::string describe() const;
 };
 
@@ -44,8 +48,9 @@ struct PoolStatus {
 
 using PoolObserver = std::function<void(const PoolStatus&)>;
 
-// Outcomes in job order. parallel >= 1.
+// Outcomes in job order. parallel >= 1. `interrupted` (optional) is set when
+// SIGINT or SIGTERM stopped the pool.
 std::vector<ProcessOutcome> run_process_pool(const std::vector<ProcessJob>& jobs, int parallel,
-                                             const PoolObserver& observer = {});
+                                             const PoolObserver& observer = {}, bool* interrupted = nullptr);
 
 }  // namespace rw::sweep

@@ -46,6 +46,9 @@ int sweep_command(const SweepConfig& sweep, const std::vector<SweepRun>& runs, c
   const ExecuteReport report = execute_runs(sweep, plan, args.out_dir, settings);
   int rc = report.failures.empty() ? 0 : 1;
   for (const std::string& f : report.failures) std::fprintf(stderr, "railweld sweep: run failed: %s\n", f.c_str());
+  if (report.interrupted)
+    std::fprintf(stderr, "railweld sweep: interrupted; the runs in flight were stopped, complete runs are kept "
+                         "(run the sweep again to resume)\n");
   try {
     Font font = Font::load_default();
     const SweepResults results = write_sweep_results(sweep, plan, args.out_dir, font);

@@ -180,7 +180,7 @@ ExecuteReport execute_runs(const SweepConfig& sweep, const std::vector<PlannedRu
   }
   Progress progress(runs, report.launched, report.skipped.size(), settings);
   const std::vector<ProcessOutcome> outcomes =
-      run_process_pool(jobs, settings.jobs, [&](const PoolStatus& s) { progress(s); });
+      run_process_pool(jobs, settings.jobs, [&](const PoolStatus& s) { progress(s); }, &report.interrupted);
   for (std::size_t k = 0; k < outcomes.size(); ++k) {
     const PlannedRun& r = runs[report.launched[k]];
     std::string problem;

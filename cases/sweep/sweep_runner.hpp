@@ -59,7 +59,8 @@ struct ExecuteSettings {
 struct ExecuteReport {
   std::vector<std::size_t> skipped;    // complete already
   std::vector<std::size_t> launched;
-  std::vector<std::string> failures;   // one line per failed run
+  std::vector<std::string> failures;   // one line per failed or cancelled run
+  bool interrupted = false;            // SIGINT/SIGTERM stopped the runs (process_pool.hpp)
 };
 
 ExecuteReport execute_runs(const SweepConfig& sweep, const std::vector<PlannedRun>& runs,

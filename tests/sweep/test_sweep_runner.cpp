@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <csignal>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -86,6 +87,32 @@ TEST(ProcessPool, RunsEveryJobAndReportsEachOutcome) {
   EXPECT_LE(most_running, 2u);
   EXPECT_EQ(last_done, jobs.size());
   EXPECT_EQ(read(dir / "job0.log"), "job\n");
+  fs::remove_all(dir);
+}
+
+TEST(ProcessPool, ASignalStopsTheRunningJobsAndStartsNoMore) {
+  const fs::path dir = test::scratch_dir("pool_signal");
+  std::vector<ProcessJob> jobs;
+  for (int i = 0; i < 4; ++i) jobs.push_back({{"/bin/sh", "-c", "exec sleep 60"}, dir, dir / "sleep.log"});
+  bool raised = false, interrupted = false;
+  const auto out = run_process_pool(
+      jobs, 2,
+      [&](const PoolStatus& s) {
+        if (!raised && s.running.size() == 2) {
+          raised = true;
+          std::raise(SIGTERM);  // as if the user stopped the sweep
+        }
+      },
+      &interrupted);
+  EXPECT_TRUE(interrupted);
+  EXPECT_EQ(out[0].signal, SIGTERM);
+  EXPECT_EQ(out[1].signal, SIGTERM);
+  EXPECT_TRUE(out[2].cancelled && !out[2].started);
+  EXPECT_EQ(out[3].describe(), "not started (interrupted)");
+  // The previous SIGTERM disposition (default) is back.
+  struct sigaction now {};
+  sigaction(SIGTERM, nullptr, &now);
+  EXPECT_EQ(now.sa_handler, SIG_DFL);
   fs::remove_all(dir);
 }
 
