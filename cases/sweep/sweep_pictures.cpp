@@ -102,7 +102,8 @@ void min_force_plot(Context& c) {
          "loses contact");
 }
 
-// The measured F_max on the (D, V) grid of complete runs, or false when a grid point is missing.
+// The measured F_max on the (D, V) grid of complete runs, or false when a grid point is
+// missing or has several runs (a third swept key).
 bool measured_grid(const std::vector<RunResult>& results, GridField& g) {
   std::set<double> ds, vs;
   for (const RunResult& r : results) {
@@ -113,6 +114,7 @@ bool measured_grid(const std::vector<RunResult>& results, GridField& g) {
   g.x.assign(ds.begin(), ds.end());
   g.y.assign(vs.begin(), vs.end());
   g.values.assign(g.x.size() * g.y.size(), NAN);
+  if (results.size() != g.values.size()) return false;
   for (const RunResult& r : results) {
     if (!r.complete() || !r.max_kN) continue;
     const auto i = std::lower_bound(g.x.begin(), g.x.end(), r.weld_depth_mm) - g.x.begin();
@@ -136,8 +138,8 @@ GridField fit_grid(const LawFit& fit, double d0, double d1, double v0, double v1
 void contour_map(Context& c, const LawFit& fit, double fit_min_speed, double limit) {
   ContourPlot p;
   if (!measured_grid(c.results, p.field)) {
-    c.out.notes.push_back("F_max contour map: left out (needs a complete run at every (D, V) point of a grid of at "
-                          "least 2 depths x 2 speeds)");
+    c.out.notes.push_back("F_max contour map: left out (needs exactly one complete run at every (D, V) point of a "
+                          "grid of at least 2 depths x 2 speeds)");
     return;
   }
   const ValueRange vr = value_range(std::span<const double>(p.field.values));
