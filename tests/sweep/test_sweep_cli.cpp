@@ -54,6 +54,28 @@ TEST(SweepCli, CompleteRunsAreSkippedAndTheResultsWritten) {
   fs::remove_all(dir);
 }
 
+// The child's command line gives the child the case the sweep planned: the
+// same arguments to `railweld check` (without the run-only options), in the
+// sweep file's folder as the child runs, print the planned case hash.
+TEST(SweepCli, TheChildLoadsThePlannedCase) {
+  const fs::path dir = test::scratch_dir("cli_hash");
+  const auto f = test::make_sweep(dir, {250, 300}, {0.1, 0.3});
+  for (const PlannedRun& p : f.plan) {
+    std::vector<std::string> argv = run_argv(f.sweep, p, 1, RunCommand{RAILWELD_BIN, {"check"}});
+    ASSERT_EQ(argv[3], "--out");
+    ASSERT_EQ(argv[7], "--quiet");
+    argv.erase(argv.begin() + 3, argv.begin() + 8);
+    std::string cmd = "cd '" + dir.string() + "' &&";
+    for (const std::string& a : argv) cmd += " '" + a + "'";
+    const fs::path out = dir / "check.txt";
+    ASSERT_EQ(std::system((cmd + " >'" + out.string() + "'").c_str()), 0) << cmd;
+    const std::string text = read(out);
+    EXPECT_NE(text.substr(0, text.find('\n')).find("hash " + p.case_hash), std::string::npos)
+        << p.run.id << ": " << text.substr(0, 200);
+  }
+  fs::remove_all(dir);
+}
+
 TEST(SweepCli, BadOptionIsOneLineAndWritesNothing) {
   const fs::path dir = test::scratch_dir("cli_bad");
   const auto f = test::make_sweep(dir, {250, 300}, {0.1});
