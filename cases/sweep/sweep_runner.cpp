@@ -50,6 +50,12 @@ class Progress {
   Progress(const std::vector<PlannedRun>& runs, const std::vector<std::size_t>& launched, std::size_t skipped,
            const ExecuteSettings& s)
       : runs_(runs), launched_(launched), skipped_(skipped), s_(s), tty_(isatty(fileno(s.progress)) == 1) {}
+  // Ends the terminal's progress line.
+  ~Progress() {
+    if (open_line_) std::fputc('\n', s_.progress);
+  }
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
 
   void operator()(const PoolStatus& st) {
     if (s_.quiet) return;
@@ -85,7 +91,7 @@ class Progress {
     }
     if (tty_) {
       std::fprintf(s_.progress, "\r%s\033[K", line.c_str());
-      if (st.done == st.total) std::fputc('\n', s_.progress);
+      open_line_ = true;
     } else if (st.done != last_done_ || st.running.size() != last_running_) {
       std::fprintf(s_.progress, "%s\n", line.c_str());
     }
@@ -100,6 +106,7 @@ class Progress {
   std::size_t skipped_;
   const ExecuteSettings& s_;
   bool tty_;
+  bool open_line_ = false;  // a \r-updated line is on the terminal
   std::size_t last_done_ = static_cast<std::size_t>(-1), last_running_ = 0;
 };
 
@@ -178,9 +185,11 @@ ExecuteReport execute_runs(const SweepConfig& sweep, const std::vector<PlannedRu
     jobs.push_back({run_argv(sweep, runs[i], settings.threads_per_run, settings.command), cwd,
                     logs / (runs[i].run.id + ".log")});
   }
-  Progress progress(runs, report.launched, report.skipped.size(), settings);
-  const std::vector<ProcessOutcome> outcomes =
-      run_process_pool(jobs, settings.jobs, [&](const PoolStatus& s) { progress(s); }, &report.interrupted);
+  std::vector<ProcessOutcome> outcomes;
+  {
+    Progress progress(runs, report.launched, report.skipped.size(), settings);
+    outcomes = run_process_pool(jobs, settings.jobs, [&](const PoolStatus& s) { progress(s); }, &report.interrupted);
+  }
   for (std::size_t k = 0; k < outcomes.size(); ++k) {
     const PlannedRun& r = runs[report.launched[k]];
     std::string problem;
