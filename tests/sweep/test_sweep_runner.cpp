@@ -14,6 +14,8 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace rw::sweep {
 namespace {
@@ -216,6 +218,47 @@ TEST(SweepCommand, ExitCodeOneWhenARunFailsAndResultsAreStillWritten) {
   write_template(templates, f.plan[1], complete_for(f.plan[1]));
   EXPECT_EQ(sweep_command(f.sweep, f.runs, args, stand_in(templates)), 0) << "the failed run is redone, alone";
   EXPECT_EQ(launches(templates).size(), 3u);
+  fs::remove_all(dir);
+}
+
+// A sweep stopped (SIGTERM) while a run is in flight keeps the complete runs;
+// run again, it redoes only the stopped run and the ones never started.
+TEST(SweepCommand, StoppedMidwayThenResumedWithoutRedoingCompleteRuns) {
+  const fs::path dir = test::scratch_dir("stop_resume");
+  const fs::path templates = dir / "templates";
+  fs::create_directories(templates);
+  const auto f = test::make_sweep(dir, {250, 300, 350}, {0.1});
+  for (const PlannedRun& p : f.plan) write_template(templates, p, complete_for(p));
+  std::ofstream(templates / (f.plan[1].run.id + ".hang")) << "";
+  SweepCommandArgs args;
+  args.out_dir = f.out;
+  args.jobs = 1;
+  args.quiet = true;
+  const pid_t sweep = fork();
+  ASSERT_GE(sweep, 0);
+  if (sweep == 0) _exit(sweep_command(f.sweep, f.runs, args, stand_in(templates)));
+  // Wait until run 1 is in flight (it logs its launch, then hangs), then stop the sweep.
+  bool in_flight = false;
+  for (int i = 0; i < 3000 && !in_flight; ++i) {
+    const std::vector<std::string> ids = launches(templates);
+    in_flight = ids.size() == 2 && ids[1] == f.plan[1].run.id;
+    if (!in_flight) usleep(10000);
+  }
+  EXPECT_TRUE(in_flight) << "run 1 never started";
+  kill(sweep, SIGTERM);
+  int status = 0;
+  ASSERT_EQ(waitpid(sweep, &status, 0), sweep);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  EXPECT_EQ(redo_reason(f.plan[0]), "");
+  EXPECT_EQ(redo_reason(f.plan[1]), "no summary.json");
+  EXPECT_EQ(redo_reason(f.plan[2]), "no summary.json");
+  EXPECT_TRUE(fs::exists(f.out / "report.md")) << "the results of the complete runs are written";
+
+  fs::remove(templates / (f.plan[1].run.id + ".hang"));
+  EXPECT_EQ(sweep_command(f.sweep, f.runs, args, stand_in(templates)), 0);
+  const std::vector<std::string> ids = launches(templates);
+  EXPECT_EQ(ids, (std::vector<std::string>{f.plan[0].run.id, f.plan[1].run.id, f.plan[1].run.id, f.plan[2].run.id}));
   fs::remove_all(dir);
 }
 
