@@ -4,6 +4,7 @@
 #include "mesh/params.hpp"
 #include "mesh/placement.hpp"
 #include "mesh/rail_section_mesh.hpp"
+#include "mesh/section_levels.hpp"
 #include "mesh/weld_shape.hpp"
 #include "mesh/wheel_section_mesh.hpp"
 #include "tests/fuzz/contract.hpp"
@@ -88,7 +89,8 @@ struct Model {
   mesh::SectionSizing sizing(double lo, double hi, double contact) const {
     const mesh::MeshControls& m = p.mesh;
     const double bw = m.fine_band_half_width_m;
-    return {m.contact_size_m, m.section_size_m, m.grading_ratio, lo - bw, hi + bw, contact, m.fine_depth_m};
+    return {m.contact_size_m, m.section_size_m, m.grading_ratio, lo - bw, hi + bw, contact, m.fine_depth_m,
+            mesh::surface_layer_for(m)};
   }
 };
 
