@@ -1,6 +1,7 @@
 # rw_kernels: the numeric solver core. Eigen and OpenMP only: no Embree, no GL.
 add_library(rw_kernels
   build_info.cpp
+  checksum.cpp
   constraints.cpp
   domain.cpp
   energy_ledger.cpp
@@ -12,6 +13,7 @@ add_library(rw_kernels
   node_update.cpp
   rigid_body.cpp
   springs.cpp
+  state_io.cpp
   step_status.cpp
 )
 target_include_directories(rw_kernels PUBLIC ${PROJECT_SOURCE_DIR})

@@ -72,6 +72,10 @@ class Domain {
   double springCriticalDt(std::int64_t* spring = nullptr) const;
 
  private:
+  // kernels/state_io.cpp: reads and writes the evolving private state for snapshots.
+  template <class Io>
+  friend void visitState(Io& io, Domain& d);
+
   struct BlockChunks {  // per block: element kernel results per chunk
     AlignedVector<double> sums;  // kElemChunkSums per chunk
     std::vector<std::int64_t> dt_elem, bad_elem;
