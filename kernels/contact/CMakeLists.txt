@@ -7,6 +7,7 @@ target_link_libraries(rw_contact_search PRIVATE railweld_flags embree OpenMP::Op
 
 add_library(rw_contact
   contact_interface.cpp
+  contact_state_io.cpp
   contact_surface.cpp
   hertz.cpp
   surface_topology.cpp

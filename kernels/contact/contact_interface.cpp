@@ -1,5 +1,7 @@
 #include "kernels/contact/contact_interface.hpp"
 
+#include "kernels/contact/contact_pass.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -145,28 +147,6 @@ void tangentialSlip(const NodeState& nodes, std::int32_t s, const std::array<std
 }
 
 }  // namespace
-
-// One direction: the slave nodes of one surface against the faces of the other.
-struct ContactInterface::Pass {
-  const SurfaceTopology* slave;
-  const SurfaceTopology* master;
-  ContactSearch* search;
-  int slave_body;  // 0: a, 1: b
-  double weight;
-  ContactCandidates cand;          // per slave local index
-  std::vector<std::int32_t> near;  // slaves with candidates, ascending
-  std::vector<double> ft;          // stored tangential force on each slave, 3 per slave [N]
-  std::vector<double> et;          // its elastic energy [J]
-  struct Result {
-    bool active = false;
-    std::int32_t tri = -1;
-    double w[3] = {0, 0, 0};
-    double g = 0.0, fn = 0.0, k = 0.0, dissipated = 0.0;
-    double n[3] = {0, 0, 0};
-  };
-  std::vector<Result> res;         // last evaluation, per slave local index (valid on near)
-  double released = 0.0;           // stick energy of slaves dropped by a search, not yet booked [J]
-};
 
 std::string PenetrationReport::describe() const {
   std::ostringstream s;

@@ -107,6 +107,10 @@ class ContactInterface : public ForceContributor {
   const SurfaceTopology& surface(int i) const { return i == 0 ? a_ : b_; }
 
  private:
+  // contact_state_io.cpp: reads and writes the evolving state for snapshots.
+  template <class Io>
+  friend void visitState(Io& io, ContactInterface& c);
+
   struct Pass;
   void search(const NodeState& nodes);
   void updateCriticalDt();
