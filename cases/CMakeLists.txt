@@ -25,3 +25,4 @@ add_executable(railweld
 target_link_libraries(railweld PRIVATE railweld_flags rw_kernels rw_contact_search rw_render rw_cases)
 target_compile_definitions(railweld PRIVATE RAILWELD_VERSION="${PROJECT_VERSION}")
 add_subdirectory(pictures)
+add_subdirectory(checkpoint)
