@@ -9,6 +9,7 @@
 // file paths absolute, CSV contents read and checked.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -147,6 +148,8 @@ struct RunConfig {
   double time_step_safety = 0.9;      // fraction of the critical time step
   double settle_tolerance = 1.0e-3;   // static settling: residual force / static wheel load
   double max_energy_error = 0.05;     // stop when the energy residual exceeds this fraction
+  std::int64_t checkpoint_every_steps = 10000;  // 0: not by steps (cases/checkpoint/README.md)
+  double checkpoint_every_minutes = 15.0;       // wall-clock minutes; 0: not by time
 };
 
 enum class MeshPreset { kCoarse, kMedium, kPaper };
@@ -201,6 +204,12 @@ struct OutputConfig {
   double camera_fov_deg = 30.0;
 };
 
+// Resource limits checked before a run starts (cases/resources/): 0 = automatic.
+struct LimitsConfig {
+  double memory_limit_GiB = 0.0;  // 0: the machine's physical memory
+  double disk_limit_GiB = 0.0;    // 0: the free space of the output folder's file system
+};
+
 struct CaseConfig {
   CaseInfo case_info;  // [case]
   VehicleConfig vehicle;
@@ -214,6 +223,7 @@ struct CaseConfig {
   RunConfig run;
   MeshConfig mesh;
   OutputConfig output;
+  LimitsConfig limits;
 };
 
 }  // namespace rw

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <type_traits>
 #include <utility>
 
 namespace rw {
@@ -70,7 +71,9 @@ KeySpec integer(std::string name, Ref ref, std::string unit, NumberRange range, 
   KeySpec k = base(std::move(name), KeyKind::kInteger, std::move(unit), std::move(doc));
   k.range = range;
   k.get = [ref](const CaseConfig& c) { return KeyValue(std::int64_t{ref(c)}); };
-  k.set = [ref](CaseConfig& c, const KeyValue& v) { ref(c) = static_cast<int>(std::get<std::int64_t>(v)); };
+  k.set = [ref](CaseConfig& c, const KeyValue& v) {
+    ref(c) = static_cast<std::remove_cvref_t<decltype(ref(c))>>(std::get<std::int64_t>(v));
+  };
   return k;
 }
 
@@ -373,6 +376,12 @@ std::vector<KeySpec> build_schema() {
              "Static settling ends when the residual force / static wheel load falls below this."));
   add(number("run.max_energy_error", run(&RunConfig::max_energy_error), "", open_closed(0, 1),
              "The run stops when the energy-balance residual exceeds this fraction of the external work."));
+  add(integer("run.checkpoint_every_steps", run(&RunConfig::checkpoint_every_steps), "", ge(0),
+              "Write a checkpoint (for `--resume`) every this many time steps; 0: not by steps."))
+      .hashed = false;
+  add(number("run.checkpoint_every_minutes", run(&RunConfig::checkpoint_every_minutes), "min", ge(0),
+             "Also write one when this much wall-clock time has passed since the last; 0: not by time."))
+      .hashed = false;
 
   // [mesh]
   const auto mesh = [](auto m) { return member(&CaseConfig::mesh, m); };
@@ -460,6 +469,17 @@ std::vector<KeySpec> build_schema() {
              "Custom view: distance from the contact point to the eye."));
   add(number("output.camera_fov_deg", out(&OutputConfig::camera_fov_deg), "deg", open_open(0, 170),
              "Custom view: vertical field of view."));
+
+  // [limits]
+  const auto lim = [](auto m) { return member(&CaseConfig::limits, m); };
+  add(number("limits.memory_limit_GiB", lim(&LimitsConfig::memory_limit_GiB), "GiB", ge(0),
+             "A run whose memory estimate exceeds this is refused before it starts; 0: the machine's physical "
+             "memory."))
+      .hashed = false;
+  add(number("limits.disk_limit_GiB", lim(&LimitsConfig::disk_limit_GiB), "GiB", ge(0),
+             "A run whose output estimate (fields, images, history, checkpoints) exceeds this is refused before it "
+             "starts; 0: the free space where the output goes (always checked)."))
+      .hashed = false;
   return t;
 }
 

@@ -98,7 +98,7 @@ TEST(Schema, KeysAreUniqueDocumentedAndComplete) {
         "materials.rail.hardening_table", "materials.wheel.tangent_modulus_Pa", "contact.penalty_factor",
         "run.mode", "run.max_energy_error", "mesh.fine_zone_end_m", "output.image_height_px"})
     EXPECT_NE(rw::find_case_key(key), nullptr) << key;
-  EXPECT_EQ(rw::case_schema().size(), 94u) << "a key was added or removed: update this count and the report";
+  EXPECT_EQ(rw::case_schema().size(), 98u) << "a key was added or removed: update this count and the report";
 }
 
 TEST(Schema, ReadmeKeyTablesAreTheGeneratedOnes) {
