@@ -26,3 +26,4 @@ target_link_libraries(railweld PRIVATE railweld_flags rw_kernels rw_contact_sear
 target_compile_definitions(railweld PRIVATE RAILWELD_VERSION="${PROJECT_VERSION}")
 add_subdirectory(pictures)
 add_subdirectory(checkpoint)
+add_subdirectory(resources)
