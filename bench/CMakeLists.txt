@@ -6,6 +6,8 @@ add_executable(railweld-bench
   mesh_generation.cpp  # mesh/: track model generation per preset
   render_bench.cpp     # render/: contour frame, section cut, PNG/GIF output
   pictures_bench.cpp   # cases/pictures/: a run's contour frames and animation on the coarse mesh
+  checkpoint_bench.cpp # cases/checkpoint/: checkpoint capture, write and restore on the coarse model
 )
 target_link_libraries(railweld-bench PRIVATE railweld_flags benchmark::benchmark_main OpenMP::OpenMP_CXX
-  rw_kernels rw_contact rw_mesh rw_render rw_render_testsupport rw_pictures rw_pictures_testsupport)
+  rw_kernels rw_contact rw_mesh rw_render rw_render_testsupport rw_pictures rw_pictures_testsupport rw_checkpoint
+  rw_resources)
