@@ -11,7 +11,6 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 #include <system_error>
 
 namespace rw {
@@ -209,10 +208,13 @@ std::optional<Checkpoint> CheckpointStore::readNewest(std::vector<std::string>& 
                                                       const std::function<void(const Checkpoint&)>& apply) const {
   for (const auto& f : files()) {
     try {
-      std::ifstream in(f, std::ios::binary);
+      std::ifstream in(f, std::ios::binary | std::ios::ate);
       if (!in) throw CheckpointError("checkpoint " + f.string() + ": cannot open (" + std::strerror(errno) + ")");
-      std::vector<char> raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      Checkpoint c = decodeCheckpoint(std::as_bytes(std::span<const char>(raw)), case_hash_, f.string());
+      std::vector<std::byte> raw(static_cast<std::size_t>(in.tellg()));
+      in.seekg(0);
+      if (!in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size())))
+        throw CheckpointError("checkpoint " + f.string() + ": cannot read");
+      Checkpoint c = decodeCheckpoint(raw, case_hash_, f.string());
       if (c.header.step != stepOfName(f.filename().string()))
         throw CheckpointError("checkpoint " + f.string() + ": holds step " + std::to_string(c.header.step) +
                               ", its name another (renamed file)");
