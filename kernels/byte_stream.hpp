@@ -40,6 +40,7 @@ class ByteWriter {
   static constexpr bool kReading = false;
 
   void bytes(const void* p, std::size_t n) {
+    if (n == 0) return;  // p may be an empty vector's null data()
     const auto* b = static_cast<const std::byte*>(p);
     buf_.insert(buf_.end(), b, b + n);
   }
@@ -92,6 +93,7 @@ class ByteReader {
       throw StateFormatError("snapshot ends inside " + std::string(what) + " (" + std::to_string(n) +
                              " bytes wanted at offset " + std::to_string(pos_) + ", " +
                              std::to_string(data_.size() - pos_) + " left)");
+    if (n == 0) return;  // p may be an empty vector's null data()
     std::memcpy(p, data_.data() + pos_, n);
     pos_ += n;
   }

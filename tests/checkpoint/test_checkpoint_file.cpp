@@ -23,7 +23,7 @@ constexpr std::uint64_t kHash = 0x0123456789abcdefull;
 
 std::vector<std::byte> bytesOf(const std::string& s) {
   std::vector<std::byte> b(s.size());
-  std::memcpy(b.data(), s.data(), s.size());
+  if (!s.empty()) std::memcpy(b.data(), s.data(), s.size());
   return b;
 }
 
