@@ -6,7 +6,9 @@
 //   BM_CheckpointWrite        capture + CheckpointStore::write (header, CRC-32, temp
 //                             file, fsync, rename, pruning) into build/bench_checkpoint/.
 //   BM_CheckpointRestore      readNewest (read, checks) + restoreSolver (backup, read).
-// Counters: file_bytes (one checkpoint), estimate_bytes (cases/resources' estimate).
+// Counters: file_bytes (one checkpoint), estimate_bytes (cases/resources' estimate),
+// estimate_memory_bytes (its solver + contact + checkpoint buffers + base: compare
+// with the peak RSS of the run, /usr/bin/time -v).
 // Run: build/bin/railweld-bench --benchmark_filter=Checkpoint --benchmark_repetitions=3
 #include "cases/checkpoint/checkpoint_file.hpp"
 #include "cases/checkpoint/solver_snapshot.hpp"
@@ -121,7 +123,10 @@ const std::filesystem::path kDir = "bench_checkpoint";
 
 void counters(benchmark::State& state, double bytes) {
   state.counters["file_bytes"] = bytes + kCheckpointHeaderSize;
-  state.counters["estimate_bytes"] = estimateResources(model().counts, OutputPlan{}).checkpoint_file;
+  const ResourceEstimate e = estimateResources(model().counts, OutputPlan{});
+  state.counters["estimate_bytes"] = e.checkpoint_file;
+  // The estimate of what this process holds: solver, contact, checkpoint buffers, base.
+  state.counters["estimate_memory_bytes"] = e.solver + e.contact + e.checkpoint_buffers + e.base;
   state.counters["nodes"] = static_cast<double>(model().counts.nodes);
   state.counters["elements"] = static_cast<double>(model().counts.elements);
 }
