@@ -2,7 +2,7 @@
 // checkpoint size against a real snapshot of the restart model (an upper bound,
 // tight but for the bounded candidate lists), one field frame against a file written
 // by the VTU writer with the listed arrays, the solver and contact memory against
-// glibc's count of allocated heap bytes (mallinfo2) for a 40k-element model; the
+// glibc's count of allocated heap bytes (mallinfo2) for an 11k-element model; the
 // refusal messages. (No CaseConfig here: its Hardening clashes with the kernels'.)
 #include "cases/checkpoint/checkpoint_file.hpp"
 #include "cases/checkpoint/solver_snapshot.hpp"
