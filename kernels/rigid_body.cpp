@@ -77,16 +77,22 @@ void initRigidBody(RigidBody& b, NodeState& nd, const AlignedVector<double>& m) 
       throw std::invalid_argument(where + "node " + std::to_string(n) + " is listed twice (or is the reference node)");
   }
   const std::int32_t r = s.reference_node;
-  double mass = m[r];
-  Vec3 com{m[r] * nd.x[r], m[r] * nd.y[r], m[r] * nd.z[r]};
-  double extent = 0.0;
+  // Centre of mass of the members, then with the reference node's own mass (which
+  // moves with the reference node when it is placed at the centre).
+  double member_mass = 0.0, extent = 0.0;
+  Vec3 first{};
   for (std::int32_t n : s.members) {
-    mass += m[n];
-    com[0] += m[n] * nd.x[n], com[1] += m[n] * nd.y[n], com[2] += m[n] * nd.z[n];
+    member_mass += m[n];
+    first[0] += m[n] * nd.x[n], first[1] += m[n] * nd.y[n], first[2] += m[n] * nd.z[n];
     extent = std::max(extent, std::hypot(nd.x[n] - nd.x[r], nd.y[n] - nd.y[r], nd.z[n] - nd.z[r]));
   }
+  const double mass = member_mass + m[r];
   if (!(mass > 0.0)) throw std::invalid_argument(where + "total mass is zero");
-  for (double& c : com) c /= mass;
+  const Vec3 xr{nd.x[r], nd.y[r], nd.z[r]};
+  Vec3 com{};
+  for (int a = 0; a < 3; ++a)
+    com[a] = s.place_reference_at_centre_of_mass && member_mass > 0.0 ? first[a] / member_mass
+                                                                      : (first[a] + m[r] * xr[a]) / mass;
   const Vec3 off{com[0] - nd.x[r], com[1] - nd.y[r], com[2] - nd.z[r]};
   const double dist = std::sqrt(dot(off, off));
   if (s.place_reference_at_centre_of_mass) {

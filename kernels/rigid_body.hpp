@@ -40,7 +40,9 @@ struct RigidBodySpec {
   // Initial motion, applied to the reference and member nodes by Domain::finalize.
   Vec3 initial_velocity{};
   Vec3 initial_angular_velocity{};
-  bool place_reference_at_centre_of_mass = false;  // else it must already be there (1e-9 of the body size)
+  // Move the reference node to the members' centre of mass (its own mass moves with it);
+  // else it must already be at the centre of mass (1e-9 of the body size).
+  bool place_reference_at_centre_of_mass = false;
 };
 
 struct RigidBody {

@@ -143,6 +143,24 @@ TEST(RigidBody, OnASpringFromItsReferenceNode) {
   EXPECT_NEAR(d.nodes.z[5] - d.nodes.z[0], 0.1 * std::sin(2 * std::numbers::pi * 4 / 16), 1e-12);
 }
 
+TEST(RigidBody, ReferenceNodeWithItsOwnMassPlacedAtTheMembersCentre) {
+  // The reference node carries 5 kg and starts 0.05 m off the ring's axis: placed at
+  // the centre of mass it must land on the axis (its own mass moves with it), and the
+  // body must then accept the physical masses (finalize's mass update checks the centre).
+  Domain d;
+  RigidBody hub = hubBody(d, 8, 0.1, 0.1);
+  d.nodes.x[0] = d.nodes.x0[0] = 0.05;
+  d.nodes.z[0] = d.nodes.z0[0] = -0.02;
+  hub.spec.place_reference_at_centre_of_mass = true;
+  d.rigid_bodies.push_back(hub);
+  d.time_step.fixed_dt = 1e-4;
+  ASSERT_NO_THROW(d.finalize());
+  EXPECT_NEAR(d.nodes.x[0], 0.0, 1e-15);
+  EXPECT_NEAR(d.nodes.y[0], 0.0, 1e-15);
+  EXPECT_NEAR(d.nodes.z[0], 0.0, 1e-15);
+  EXPECT_NEAR(d.rigid_bodies[0].mass, 5.0 + 16.0, 1e-12);
+}
+
 TEST(RigidBody, ReferenceNodeAwayFromCentreOfMassIsAnError) {
   Domain d;
   RigidBody hub = hubBody(d, 8, 0.1, 0.1);
