@@ -17,8 +17,9 @@ add_library(rw_kernels
 target_include_directories(rw_kernels PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rw_kernels PRIVATE railweld_flags OpenMP::OpenMP_CXX Eigen3::Eigen)
 # -fno-math-errno: sqrt becomes one instruction (errno is never read); -Wno-psabi: the
-# 64-byte VecD lanes (simd.hpp) change the ABI of internal functions without AVX-512.
-target_compile_options(rw_kernels PRIVATE -fno-math-errno -Wno-psabi)
+# 64-byte VecD lanes (simd.hpp) change the ABI of internal functions without AVX-512 —
+# PUBLIC, because every target that includes kernels/hex_geometry.hpp gets the same note.
+target_compile_options(rw_kernels PRIVATE -fno-math-errno PUBLIC -Wno-psabi)
 target_compile_definitions(rw_kernels PRIVATE
   RAILWELD_BUILD_TYPE="${CMAKE_BUILD_TYPE}$<$<BOOL:${RAILWELD_SANITIZE}>:+ASan+UBSan>"
   RAILWELD_ARCH_FLAG="-march=${RAILWELD_ARCH}")

@@ -13,5 +13,3 @@ add_library(rw_contact
 )
 target_include_directories(rw_contact PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rw_contact PUBLIC rw_kernels rw_contact_search PRIVATE railweld_flags OpenMP::OpenMP_CXX)
-# kernels/hex_geometry.hpp brings the 64-byte VecD lanes: as for rw_kernels, no ABI note without AVX-512.
-target_compile_options(rw_contact PRIVATE -Wno-psabi)
