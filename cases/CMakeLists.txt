@@ -6,6 +6,7 @@ add_library(rw_cases
   config/cross_checks.cpp
   config/csv_inputs.cpp
   config/key_docs.cpp
+  config/mesh_presets.cpp
   config/report_windows.cpp
   config/schema.cpp
   config/suggest.cpp
@@ -14,7 +15,7 @@ add_library(rw_cases
   config/toml_convert.cpp
 )
 target_include_directories(rw_cases PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rw_cases PRIVATE railweld_flags tomlplusplus::tomlplusplus)
+target_link_libraries(rw_cases PUBLIC rw_mesh PRIVATE railweld_flags tomlplusplus::tomlplusplus)
 
 # The railweld command line and everything that turns a case into results.
 add_subdirectory(output)

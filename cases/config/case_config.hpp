@@ -41,13 +41,13 @@ struct ProfilePoint {
 
 // A cross-section profile: a built-in one by name, or (y, z) points read from a CSV.
 struct ProfileSource {
-  std::string name;                  // built-in name ("LMA", "CN60", ...); empty when read from csv_path
+  std::string name;                  // built-in name ("S1002", "CN60"); empty when read from csv_path
   std::string csv_path;              // absolute path of the CSV; empty for a built-in profile
   std::vector<ProfilePoint> points;  // the CSV's points in file order; empty for a built-in profile
 };
 
 struct WheelConfig {
-  ProfileSource profile{"LMA", {}, {}};
+  ProfileSource profile{"S1002", {}, {}};  // LMA (TB/T 449) was not found in public sources
   double rolling_radius_m = 0.43;
   double rolling_circle_from_back_m = 0.070;  // lateral distance of the rolling circle from the back face
   double hub_bore_radius_m = 0.10;            // the bore moves rigidly with the axle reference node
@@ -105,7 +105,7 @@ struct SlabConfig {
   double foundation_stiffness_Pa_per_m = 0.0;  // bottom foundation: Winkler modulus [Pa/m]
 };
 
-enum class Hardening { kBilinear, kTable, kNone };
+enum class HardeningLaw { kBilinear, kTable, kNone };
 
 struct FlowPoint {
   double plastic_strain = 0.0;  // equivalent plastic strain [-]
@@ -118,7 +118,7 @@ struct SteelConfig {
   double poisson = 0.3;
   double density_kg_per_m3 = 7850.0;
   double yield_Pa = 0.8e9;
-  Hardening hardening = Hardening::kBilinear;  // none: elastic-perfectly plastic
+  HardeningLaw hardening = HardeningLaw::kBilinear;  // none: elastic-perfectly plastic
   double tangent_modulus_Pa = 21.0e9;          // bilinear: slope of stress vs total strain after yield
   std::vector<FlowPoint> hardening_table;      // table: starts at (0, yield_Pa), strain increasing
 };
@@ -149,6 +149,20 @@ struct RunConfig {
   double max_energy_error = 0.05;     // stop when the energy residual exceeds this fraction
 };
 
+enum class HourglassType { kStiffness, kViscous };
+
+// Numerical controls of the explicit solver (kernels/README.md) and of the static
+// settling (cases/README.md "Settling").
+struct SolverConfig {
+  HourglassType hourglass_form = HourglassType::kStiffness;
+  double hourglass_coefficient = 0.1;   // kappa (Flanagan-Belytschko)
+  double bulk_viscosity_linear = 0.06;  // C_l
+  double bulk_viscosity_quadratic = 1.5;  // C_q
+  double fixed_time_step_s = 0.0;       // > 0: rolling uses this step regardless of stability; 0: automatic
+  double settle_time_step_ratio = 10.0; // settling step / rolling step, reached by mass scaling
+  int settle_max_steps = 50000;         // settling that has not converged by then stops the run
+};
+
 enum class MeshPreset { kCoarse, kMedium, kPaper };
 
 struct MeshPresetSizes {
@@ -156,14 +170,9 @@ struct MeshPresetSizes {
   double coarse_size_m;   // largest element size far from the contact zone
 };
 
-constexpr MeshPresetSizes mesh_preset_sizes(MeshPreset p) {
-  switch (p) {
-    case MeshPreset::kMedium: return {2.5e-3, 0.04};
-    case MeshPreset::kPaper: return {1.5e-3, 0.025};
-    case MeshPreset::kCoarse: break;
-  }
-  return {4.0e-3, 0.05};
-}
+// The mesh generator's preset sizes (rw::mesh::mesh_preset): one table for both.
+MeshPresetSizes mesh_preset_sizes(MeshPreset p);
+const char* mesh_preset_name(MeshPreset p);  // "coarse", "medium", "paper"
 
 struct MeshConfig {
   MeshPreset preset = MeshPreset::kCoarse;
@@ -192,6 +201,7 @@ struct CaseConfig {
   MaterialsConfig materials;
   ContactConfig contact;
   RunConfig run;
+  SolverConfig solver;
   MeshConfig mesh;
   OutputConfig output;
 };

@@ -22,13 +22,13 @@ std::string steel_problem_yield(const SteelConfig& s) {
 }
 
 std::string steel_problem_tangent(const SteelConfig& s) {
-  if (s.hardening != Hardening::kBilinear || s.tangent_modulus_Pa < s.E_Pa) return "";
+  if (s.hardening != HardeningLaw::kBilinear || s.tangent_modulus_Pa < s.E_Pa) return "";
   return "tangent_modulus_Pa = " + num(s.tangent_modulus_Pa) + " is not below E_Pa = " + num(s.E_Pa) +
          " (expected 0 <= tangent_modulus_Pa < E_Pa)";
 }
 
 std::string steel_problem_table(const SteelConfig& s) {
-  if (s.hardening != Hardening::kTable) return "";
+  if (s.hardening != HardeningLaw::kTable) return "";
   const auto& t = s.hardening_table;
   if (t.empty()) return "hardening = \"table\" but hardening_table is empty (expected [[0, yield_Pa], ...])";
   if (t[0].plastic_strain != 0 || t[0].flow_stress_Pa != s.yield_Pa)

@@ -205,8 +205,10 @@ std::vector<KeySpec> build_schema() {
                             "axle mass is then 925 kg minus the meshed wheel's mass."));
 
   // [wheel]
-  add(profile("wheel.profile", member(&CaseConfig::wheel, &WheelConfig::profile), {"LMA", "S1002"},
-              "Tread profile: a built-in one, or a CSV of (y_m, z_m) points relative to the case file."));
+  add(profile("wheel.profile", member(&CaseConfig::wheel, &WheelConfig::profile), {"S1002"},
+              "Tread profile: S1002 (EN 13715), or a CSV of (y_m, z_m) points relative to the case file: y from "
+              "the rolling circle, + toward the flange; z the radius minus the rolling radius."));
+  t.back().unavailable = {{"LMA", "the LMA tread (TB/T 449) was not found in any public source"}};
   add(number("wheel.rolling_radius_m", member(&CaseConfig::wheel, &WheelConfig::rolling_radius_m), "m",
              open_open(0.2, 0.7), "Nominal rolling radius at the rolling circle."));
   add(number("wheel.rolling_circle_from_back_m",
@@ -223,8 +225,11 @@ std::vector<KeySpec> build_schema() {
              "Axial width of the hub."));
 
   // [rail]
-  add(profile("rail.profile", member(&CaseConfig::rail, &RailConfig::profile), {"CN60", "UIC60"},
-              "Rail cross-section: a built-in one, or a CSV of (y_m, z_m) points relative to the case file."));
+  add(profile("rail.profile", member(&CaseConfig::rail, &RailConfig::profile), {"CN60"},
+              "Rail cross-section: CN60, or a CSV of (y_m, z_m) points relative to the case file: the running "
+              "surface (crown) across the head, y from the rail axis (+ toward the track centre), z above the "
+              "foot, replacing the CN60 crown."));
+  t.back().unavailable = {{"UIC60", "no UIC60 (60E1) drawing was found in a public source"}};
   add(number("rail.inclination_denominator", member(&CaseConfig::rail, &RailConfig::inclination_denominator), "",
              ge(0), "Rail cant 1:n toward the track centre; 0 = upright."));
   t.back().extra_check = [](const KeyValue& v) -> std::string {
@@ -324,8 +329,8 @@ std::vector<KeySpec> build_schema() {
     add(number(p + "yield_Pa", mat(&SteelConfig::yield_Pa), "Pa", gt(0),
                what + " initial yield stress (von Mises)" +
                    (body == "rail" ? "; the weld metal yields at this x weld.yield_ratio." : ".")));
-    add(choice<Hardening>(p + "hardening", mat(&SteelConfig::hardening),
-                          {{"bilinear", Hardening::kBilinear}, {"table", Hardening::kTable}, {"none", Hardening::kNone}},
+    add(choice<HardeningLaw>(p + "hardening", mat(&SteelConfig::hardening),
+                          {{"bilinear", HardeningLaw::kBilinear}, {"table", HardeningLaw::kTable}, {"none", HardeningLaw::kNone}},
                           "Isotropic hardening law: bilinear (tangent_modulus_Pa), table (hardening_table) or none "
                           "(elastic-perfectly plastic)."));
     add(number(p + "tangent_modulus_Pa", mat(&SteelConfig::tangent_modulus_Pa), "Pa", ge(0),
@@ -373,6 +378,27 @@ std::vector<KeySpec> build_schema() {
              "Static settling ends when the residual force / static wheel load falls below this."));
   add(number("run.max_energy_error", run(&RunConfig::max_energy_error), "", open_closed(0, 1),
              "The run stops when the energy-balance residual exceeds this fraction of the external work."));
+
+  // [solver]
+  const auto solver = [](auto m) { return member(&CaseConfig::solver, m); };
+  add(choice<HourglassType>("solver.hourglass_form", solver(&SolverConfig::hourglass_form),
+                            {{"stiffness", HourglassType::kStiffness}, {"viscous", HourglassType::kViscous}},
+                            "Hourglass control of the one-point hexahedra: stiffness (stored, rotated with the "
+                            "element) or viscous (dissipated)."));
+  add(number("solver.hourglass_coefficient", solver(&SolverConfig::hourglass_coefficient), "", closed(0, 0.5),
+             "Hourglass coefficient kappa (Flanagan-Belytschko)."));
+  add(number("solver.bulk_viscosity_linear", solver(&SolverConfig::bulk_viscosity_linear), "", closed(0, 1),
+             "Linear bulk-viscosity coefficient C_l (compression only)."));
+  add(number("solver.bulk_viscosity_quadratic", solver(&SolverConfig::bulk_viscosity_quadratic), "", closed(0, 5),
+             "Quadratic bulk-viscosity coefficient C_q (compression only)."));
+  add(number("solver.fixed_time_step_s", solver(&SolverConfig::fixed_time_step_s), "s", closed(0, 1e-3),
+             "0: the rolling step is run.time_step_safety x the critical step; > 0: rolling uses this step "
+             "regardless of stability (a step that is too large stops the run with a diagnosis, exit 4)."));
+  add(number("solver.settle_time_step_ratio", solver(&SolverConfig::settle_time_step_ratio), "", closed(1, 100),
+             "Settling runs at this multiple of the rolling step, reached by mass scaling (the static "
+             "solution does not depend on the masses)."));
+  add(integer("solver.settle_max_steps", solver(&SolverConfig::settle_max_steps), "", closed(100, 10000000),
+              "Settling that has not converged after this many steps stops the run (exit 4)."));
 
   // [mesh]
   const auto mesh = [](auto m) { return member(&CaseConfig::mesh, m); };
@@ -594,6 +620,8 @@ std::string check_value(const KeySpec& spec, KeyValue& value) {
     case KeyKind::kProfile: {
       std::string& s = std::get<std::string>(value);
       if (canonicalise(spec.choices, s)) return "";
+      for (const auto& [name, why] : spec.unavailable)
+        if (lowercase(name) == lowercase(s)) return "\"" + name + "\" is not available: " + why + expected;
       if (!ends_with_csv(s)) return "unknown profile " + escape_string(s) + expected;
       break;
     }

@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -52,6 +53,8 @@ struct KeySpec {
   std::string unit;  // "km/h", "m", "" when dimensionless or not a number
   NumberRange range;                 // kNumber, kInteger
   std::vector<std::string> choices;  // kChoice: allowed values; kProfile: built-in names
+  // kProfile: names users may expect that are not built in, with the reason (an error names it).
+  std::vector<std::pair<std::string, std::string>> unavailable;
   std::string doc;                   // one or two sentences for the README and `railweld keys`
   std::string default_note;          // replaces the printed default when it depends on other keys
   bool hashed = true;                // false for labels that cannot change results (case.name)

@@ -85,10 +85,10 @@ TEST(CaseLoader, SetValueMustBeOneValue) {
 TEST(CaseLoader, MeshSizesFollowThePresetUnlessStated) {
   const auto paper = load("", {set("mesh.preset=paper")});
   EXPECT_EQ(paper.config.mesh.contact_size_m, 1.5e-3);
-  EXPECT_EQ(paper.config.mesh.coarse_size_m, 0.025);
+  EXPECT_EQ(paper.config.mesh.coarse_size_m, rw::mesh_preset_sizes(rw::MeshPreset::kPaper).coarse_size_m);
   const auto stated = load("[mesh]\ncontact_size_m = 2e-3\n", {set("mesh.preset=paper")});
   EXPECT_EQ(stated.config.mesh.contact_size_m, 2e-3);
-  EXPECT_EQ(stated.config.mesh.coarse_size_m, 0.025);
+  EXPECT_EQ(stated.config.mesh.coarse_size_m, rw::mesh_preset_sizes(rw::MeshPreset::kPaper).coarse_size_m);
 }
 
 TEST(CaseLoader, DidYouMean) {
@@ -199,8 +199,19 @@ TEST(CaseLoader, ProfileMustBeBuiltInOrCsv) {
   const auto l = load("[rail]\nprofile = \"UIC61\"\n");
   ASSERT_EQ(l.errors.size(), 1u);
   EXPECT_EQ(l.errors[0],
-            "t.toml:2: rail.profile: unknown profile \"UIC61\" (expected \"CN60\", \"UIC60\" or a path to a .csv file "
+            "t.toml:2: rail.profile: unknown profile \"UIC61\" (expected \"CN60\" or a path to a .csv file "
             "of (y_m, z_m) points)");
+}
+
+TEST(CaseLoader, ProfilesNotFoundInPublicSourcesSaySo) {
+  const auto lma = load("[wheel]\nprofile = \"lma\"\n");
+  ASSERT_EQ(lma.errors.size(), 1u);
+  EXPECT_EQ(lma.errors[0],
+            "t.toml:2: wheel.profile: \"LMA\" is not available: the LMA tread (TB/T 449) was not found in any public "
+            "source (expected \"S1002\" or a path to a .csv file of (y_m, z_m) points)");
+  const auto uic = load("[rail]\nprofile = \"UIC60\"\n");
+  ASSERT_EQ(uic.errors.size(), 1u);
+  EXPECT_NE(uic.errors[0].find("\"UIC60\" is not available"), std::string::npos) << uic.errors[0];
 }
 
 TEST(CaseLoader, CsvShapeNeedsAFile) {

@@ -5,6 +5,8 @@
 #include "cases/config/key_docs.hpp"
 #include "cases/config/schema.hpp"
 
+#include "mesh/params.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -24,7 +26,7 @@ void expect_model_defaults(const rw::CaseConfig& c) {
   EXPECT_EQ(c.vehicle.axle_mass_kg, 0.0);
   EXPECT_EQ(c.vehicle.preset, rw::VehiclePreset::kNone);
   EXPECT_EQ(rw::kCrh380aUnsprungMassKg, 1850.0 / 2);
-  EXPECT_EQ(c.wheel.profile.name, "LMA");
+  EXPECT_EQ(c.wheel.profile.name, "S1002");  // MODEL.md's LMA was not found in public sources (mesh/README.md)
   EXPECT_EQ(c.wheel.rolling_radius_m, 0.86 / 2);
   EXPECT_EQ(c.wheel.rolling_circle_from_back_m, 0.070);
   EXPECT_EQ(c.rail.profile.name, "CN60");
@@ -51,7 +53,7 @@ void expect_model_defaults(const rw::CaseConfig& c) {
     EXPECT_EQ(s->poisson, 0.3);
     EXPECT_EQ(s->density_kg_per_m3, 7850.0);
     EXPECT_EQ(s->yield_Pa, 0.8e9);
-    EXPECT_EQ(s->hardening, rw::Hardening::kBilinear);
+    EXPECT_EQ(s->hardening, rw::HardeningLaw::kBilinear);
   }
   EXPECT_EQ(c.contact.friction, 0.3);
   EXPECT_EQ(c.run.mode, rw::RunMode::kRolling);
@@ -60,7 +62,7 @@ void expect_model_defaults(const rw::CaseConfig& c) {
   EXPECT_EQ(c.run.end_x_m, 1.2);
   EXPECT_EQ(c.run.drive, rw::Drive::kPrescribed);
   EXPECT_EQ(c.mesh.preset, rw::MeshPreset::kCoarse);
-  EXPECT_EQ(c.mesh.contact_size_m, 4e-3);
+  EXPECT_EQ(c.mesh.contact_size_m, rw::mesh::mesh_preset("coarse").contact_size_m);
   EXPECT_EQ(c.output.fields, true);
   EXPECT_EQ(c.output.images, true);
 }
@@ -74,10 +76,13 @@ TEST(Schema, EmptyCaseFileLoadsToModelValues) {
   EXPECT_TRUE(load.stated_keys.empty());
 }
 
-TEST(Schema, PresetSizesAreTheSchemaDraftValues) {
-  EXPECT_EQ(rw::mesh_preset_sizes(rw::MeshPreset::kCoarse).contact_size_m, 4e-3);
-  EXPECT_EQ(rw::mesh_preset_sizes(rw::MeshPreset::kMedium).contact_size_m, 2.5e-3);
-  EXPECT_EQ(rw::mesh_preset_sizes(rw::MeshPreset::kPaper).contact_size_m, 1.5e-3);
+TEST(Schema, PresetSizesAreTheMeshGeneratorsPresets) {
+  for (const auto p : {rw::MeshPreset::kCoarse, rw::MeshPreset::kMedium, rw::MeshPreset::kPaper}) {
+    const rw::mesh::MeshControls m = rw::mesh::mesh_preset(rw::mesh_preset_name(p));
+    EXPECT_EQ(rw::mesh_preset_sizes(p).contact_size_m, m.contact_size_m) << m.preset;
+    EXPECT_EQ(rw::mesh_preset_sizes(p).coarse_size_m, m.coarse_size_m) << m.preset;
+  }
+  EXPECT_EQ(rw::mesh_preset_sizes(rw::MeshPreset::kPaper).contact_size_m, 1.5e-3);  // MODEL.md: the study's size
 }
 
 TEST(Schema, KeysAreUniqueDocumentedAndComplete) {
@@ -98,7 +103,7 @@ TEST(Schema, KeysAreUniqueDocumentedAndComplete) {
         "materials.rail.hardening_table", "materials.wheel.tangent_modulus_Pa", "contact.penalty_factor",
         "run.mode", "run.max_energy_error", "mesh.fine_zone_end_m", "output.image_height_px"})
     EXPECT_NE(rw::find_case_key(key), nullptr) << key;
-  EXPECT_EQ(rw::case_schema().size(), 78u) << "a key was added or removed: update this count and the report";
+  EXPECT_EQ(rw::case_schema().size(), 85u) << "a key was added or removed: update this count and the report";
 }
 
 TEST(Schema, ReadmeKeyTablesAreTheGeneratedOnes) {
