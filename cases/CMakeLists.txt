@@ -1,6 +1,10 @@
 # rw_cases: everything that turns a case into results. config/: the case
-# schema, its TOML loader, the resolved-case writers, the sweep file (toml++).
+# schema, its TOML loader, the resolved-case writers, the sweep file (toml++);
+# assembly/: case -> mesh parameters -> Domain + contact.
 add_library(rw_cases
+  assembly/hex_faces.cpp
+  assembly/track_model.cpp
+  assembly/track_model_params.cpp
   config/case_loader.cpp
   config/case_writer.cpp
   config/cross_checks.cpp
@@ -13,9 +17,10 @@ add_library(rw_cases
   config/sweep.cpp
   config/text_file.cpp
   config/toml_convert.cpp
+  run/settling.cpp
 )
 target_include_directories(rw_cases PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rw_cases PUBLIC rw_mesh PRIVATE railweld_flags tomlplusplus::tomlplusplus)
+target_link_libraries(rw_cases PUBLIC rw_mesh rw_contact rw_kernels PRIVATE railweld_flags tomlplusplus::tomlplusplus)
 
 # The railweld command line and everything that turns a case into results.
 add_subdirectory(output)
