@@ -8,7 +8,10 @@
 #include "cases/config/schema.hpp"
 #include "cases/config/suggest.hpp"
 #include "cases/config/sweep.hpp"
+#include "cases/pictures/render_command.hpp"
 #include "kernels/build_info.hpp"
+#include "kernels/contact/contact_search.hpp"
+#include "render/build_info.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -43,7 +46,11 @@ void print_help() {
 
 int print_info() {
   std::printf("railweld %s\n", RAILWELD_VERSION);
-  for (const auto& [label, value] : rw::kernels_build_info()) std::printf("  %-12s %s\n", label.c_str(), value.c_str());
+  auto rows = rw::kernels_build_info();
+  rows.emplace_back("Embree", rw::embreeVersion());
+  rows.emplace_back("toml++", rw::toml_library_version());
+  for (auto& row : rw::render_build_info()) rows.push_back(std::move(row));
+  for (const auto& [label, value] : rows) std::printf("  %-12s %s\n", label.c_str(), value.c_str());
   return kExitOk;
 }
 
@@ -111,15 +118,9 @@ int run_case_command(const CommandSpec& spec, const CommandLine& cl) {
 }
 
 int run_render(const CommandSpec& spec, const CommandLine& cl) {
-  std::error_code ec;
-  if (!fs::is_directory(cl.positional[0], ec)) {
-    std::fprintf(stderr, "railweld render: %s is not a folder (expected the --out folder of a run)\n",
-                 cl.positional[0].c_str());
-    return kExitUsage;
-  }
   fs::path out;
-  if (!resolve_out_dir(spec, cl, out)) return kExitUsage;
-  return not_built_yet(spec, cl.positional[0] + ": a folder");
+  if (cl.out_dir && !resolve_out_dir(spec, cl, out)) return kExitUsage;
+  return rw::pictures::render_command({cl.positional[0], cl.out_dir, cl.view, cl.field, cl.at, cl.quiet});
 }
 
 int run_sweep(const CommandSpec& spec, const CommandLine& cl) {
