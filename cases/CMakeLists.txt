@@ -31,3 +31,27 @@ add_executable(railweld
 target_link_libraries(railweld PRIVATE railweld_flags rw_kernels rw_contact_search rw_render rw_cases)
 target_compile_definitions(railweld PRIVATE RAILWELD_VERSION="${PROJECT_VERSION}")
 add_subdirectory(pictures)
+
+# rw_run: the weld-pass run (rolling driver, probes, run-folder writers).
+add_library(rw_run
+  output/field_output.cpp
+  output/history_csv.cpp
+  output/summary_json.cpp
+  run/mesh_command.cpp
+  run/output_folder.cpp
+  run/probes/contact_force_probe.cpp
+  run/probes/element_stress.cpp
+  run/probes/energy_probe.cpp
+  run/probes/force_peaks.cpp
+  run/probes/running_surface_depth.cpp
+  run/probes/stress_figures.cpp
+  run/probes/von_mises_probe.cpp
+  run/progress.cpp
+  run/run_images.cpp
+  run/rolling.cpp
+  run/run_case.cpp
+)
+target_include_directories(rw_run PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rw_run PUBLIC rw_cases rw_output rw_pictures PRIVATE railweld_flags OpenMP::OpenMP_CXX)
+target_compile_definitions(rw_run PRIVATE RAILWELD_VERSION="${PROJECT_VERSION}")
+target_link_libraries(railweld PRIVATE rw_run)

@@ -1,5 +1,6 @@
 // railweld: the command line. Dispatches to one subcommand per job.
-// Exit codes: 0 done, 2 bad usage or invalid input (nothing written),
+// Exit codes: 0 done, 2 bad usage or invalid input (nothing written), 4 a run
+// stopped by a stability guard (partial results valid, summary "failed"),
 // 3 the command's work is not built yet (after its input was validated).
 #include "cases/cli/options.hpp"
 #include "cases/config/case_loader.hpp"
@@ -8,6 +9,8 @@
 #include "cases/config/schema.hpp"
 #include "cases/config/suggest.hpp"
 #include "cases/config/sweep.hpp"
+#include "cases/run/mesh_command.hpp"
+#include "cases/run/run_case.hpp"
 #include "cases/pictures/render_command.hpp"
 #include "kernels/build_info.hpp"
 #include "kernels/contact/contact_search.hpp"
@@ -40,7 +43,8 @@ void print_help() {
   }
   s += "\noptions:\n  -h, --help  this text (also: railweld <command> --help)\n\n"
        "Units are SI (m, kg, s, N, Pa) unless a key's name says otherwise (speed_kmh, depth_mm).\n"
-       "Exit codes: 0 done, 2 bad usage or invalid input (nothing written), 3 not built yet.";
+       "Exit codes: 0 done, 2 bad usage or invalid input (nothing written), 3 not built yet,\n"
+       "4 run stopped by a stability guard (partial results kept, summary status \"failed\").";
   std::puts(s.c_str());
 }
 
@@ -113,8 +117,8 @@ int run_case_command(const CommandSpec& spec, const CommandLine& cl) {
   }
   fs::path out;
   if (!resolve_out_dir(spec, cl, out)) return kExitUsage;
-  return not_built_yet(spec, file + ": valid case \"" + load.config.case_info.name + "\" (hash " +
-                                 rw::case_hash(load.config) + "), results would go to " + out.string());
+  if (spec.name == "mesh") return rw::mesh_case(load.config, out, cl.force, cl.quiet);
+  return rw::run_case(load.config, {out, cl.threads.value_or(0), cl.quiet, cl.force});
 }
 
 int run_render(const CommandSpec& spec, const CommandLine& cl) {

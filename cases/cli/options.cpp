@@ -52,12 +52,12 @@ std::vector<CommandSpec> build_commands() {
        kSet | kJson, 1, 1, true},
       {"mesh", "mesh CASE.toml [--out DIR] [--set KEY=VALUE]...",
        "write the case's mesh (mesh.vtu, mesh.json)", "Validates the case, then meshes it.\n" + keys_hint,
-       kOut | kSet | kQuiet | kForce, 1, 1, false},
+       kOut | kSet | kQuiet | kForce, 1, 1, true},
       {"run", "run CASE.toml [--out DIR] [--set KEY=VALUE]... [--threads N] [--quiet] [--force|--resume]",
        "simulate the wheel passing the weld",
        "Validates the case (every error reported, exit 2, nothing written), then settles the wheel, rolls it "
        "over the weld and writes history.csv, summary.json, fields and pictures into DIR.\n" + keys_hint,
-       kOut | kSet | kThreads | kQuiet | kForce | kResume, 1, 1, false},
+       kOut | kSet | kThreads | kQuiet | kForce | kResume, 1, 1, true},
       {"render", "render RUN_DIR [--out DIR] [--view NAME] [--field NAME] [--at x=X] [--quiet]",
        "re-render pictures from a run's saved fields",
        "RUN_DIR is the --out folder of a run; the pictures go to RUN_DIR/images (or --out DIR), existing ones "
