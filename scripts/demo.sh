@@ -4,3 +4,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 build/bin/railweld info
+build/bin/railweld run cases/demo.toml --out out/demo "$@"

@@ -1,8 +1,10 @@
 #include "cases/run/settling.hpp"
 
 #include "kernels/hex_forces.hpp"
+#include "kernels/hex_geometry.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -64,6 +66,50 @@ std::vector<double> relaxation_mass_scale(const Domain& d, double dt) {
   return sc;
 }
 
+// Starting guess (the slowest mode of the relaxation is the wheel and rail sinking
+// into the fasteners): the rail and weld nodes lowered by the deflection of a beam on
+// a Winkler foundation, w = P beta / (2 k) e^(-beta r) (cos beta r + sin beta r),
+// r = |x - x_wheel|, k = fastener stiffness / spacing, EI = E I of the meshed rail
+// section (from its elements), and the wheel with its hub lowered rigidly by w(0).
+// The relaxation then only removes the difference.
+void lower_onto_foundation(TrackModel& tm, const CaseConfig& c) {
+  Domain& d = *tm.domain;
+  const mesh::TrackModelMesh& m = tm.mesh;
+  double vol = 0.0, vz = 0.0;
+  std::vector<std::array<double, 3>> rail;  // volume, centroid z, z extent per rail element
+  for (std::size_t e = 0; e < m.element_count(); ++e) {
+    if (m.part[e] != mesh::kPartRail && m.part[e] != mesh::kPartWeld) continue;
+    double x[8], y[8], z[8], zlo = 1e30, zhi = -1e30, zc = 0.0;
+    for (int k = 0; k < 8; ++k) {
+      const std::size_t n = static_cast<std::size_t>(m.hex[8 * e + k]);
+      x[k] = m.x[n], y[k] = m.y[n], z[k] = m.z[n];
+      zlo = std::min(zlo, z[k]), zhi = std::max(zhi, z[k]), zc += z[k] / 8;
+    }
+    const double v = hex::volume(x, y, z);
+    rail.push_back({v, zc, zhi - zlo});
+    vol += v, vz += v * zc;
+  }
+  const double zbar = vz / vol;
+  double second = 0.0;
+  for (const auto& r : rail) second += r[0] * ((r[1] - zbar) * (r[1] - zbar) + r[2] * r[2] / 12);
+  const double ei = c.materials.rail.E_Pa * second / c.rail.length_m;
+  const double k = c.fasteners.stiffness_N_per_m / c.fasteners.spacing_m;
+  const double beta = std::pow(k / (4 * ei), 0.25), w0 = tm.static_load_N() * beta / (2 * k);
+  const double xw = d.nodes.x[tm.hub_node];
+  std::vector<std::uint8_t> part(d.nodes.count, 255);
+  for (std::size_t e = 0; e < m.element_count(); ++e)
+    for (int q = 0; q < 8; ++q) part[static_cast<std::size_t>(m.hex[8 * e + q])] = static_cast<std::uint8_t>(m.part[e]);
+  part[static_cast<std::size_t>(tm.hub_node)] = mesh::kPartWheel;
+  for (std::size_t i = 0; i < d.nodes.count; ++i) {
+    if (part[i] == mesh::kPartWheel) {
+      d.nodes.z[i] -= w0;
+    } else if (part[i] == mesh::kPartRail || part[i] == mesh::kPartWeld) {
+      const double r = beta * std::abs(d.nodes.x[i] - xw);
+      d.nodes.z[i] -= w0 * std::exp(-r) * (std::cos(r) + std::sin(r));
+    }
+  }
+}
+
 }  // namespace
 
 SettleResult settle(TrackModel& tm, const CaseConfig& c, const std::function<void(std::int64_t, double)>& progress) {
@@ -72,6 +118,7 @@ SettleResult settle(TrackModel& tm, const CaseConfig& c, const std::function<voi
   const double load = tm.static_load_N();
   const double tol = c.run.settle_tolerance;
   const std::size_t nn = d.nodes.count;
+  lower_onto_foundation(tm, c);
 
   double dt_elem = std::numeric_limits<double>::infinity();
   for (const HexBlock& b : d.blocks)

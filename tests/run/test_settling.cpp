@@ -16,7 +16,8 @@ namespace {
 
 rw::CaseConfig static_case() {
   const rw::CaseLoad l = rw::load_case_text(
-      "[weld]\nshape = \"none\"\n[run]\nmode = \"static\"\nstart_x_m = -0.5\n[mesh]\npreset = \"coarse\"\n"
+      "[weld]\nshape = \"none\"\n[rail]\nlength_m = 3.9\n[run]\nmode = \"static\"\nstart_x_m = -0.5\n"
+      "[mesh]\npreset = \"coarse\"\ncontact_size_m = 0.007\ncoarse_size_m = 0.06\n"
       "[output]\nimages = false\n",
       "static.toml", RAILWELD_SOURCE_DIR);
   EXPECT_TRUE(l.ok()) << (l.errors.empty() ? "" : l.errors.front());
