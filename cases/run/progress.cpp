@@ -23,6 +23,8 @@ Progress::Progress(bool quiet, double x_start_m, double x_end_m)
     : quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0), x0_(x_start_m), x1_(x_end_m),
       start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
 
+void Progress::begin() { start_ = last_draw_ = std::chrono::steady_clock::now(); }
+
 void Progress::update(double x, double dt, std::int64_t steps) {
   if (quiet_) return;
   const auto now = std::chrono::steady_clock::now();

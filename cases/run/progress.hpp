@@ -13,6 +13,7 @@ namespace rw {
 class Progress {
  public:
   Progress(bool quiet, double x_start_m, double x_end_m);
+  void begin();  // the rolling starts: rates and ETA count from here
   void update(double x_m, double dt_s, std::int64_t steps);
   void message(const std::string& line);  // a line of its own (clears the bar)
   void finish();

@@ -90,6 +90,7 @@ class Runner {
       return finish();
     }
     start_rolling(s_);
+    progress_.begin();
     s_.history.reserve(static_cast<std::size_t>((s_.config.run.end_x_m - s_.config.run.start_x_m) /
                                                 s_.config.run.history_interval_m) + 4);
     return roll();
@@ -136,8 +137,8 @@ class Runner {
           return fail(fmt("energy residual %.3g of the reference at x = %+.4f m exceeds run.max_energy_error = %.3g; "
                           "likely cause: time step near or above the critical step, hourglass modes or a penalty "
                           "contact jump", row.balance, x, rc.max_energy_error));
-        if (s_.config.output.fields && (x >= s_.next_field_x_m || at_end)) {
-          output::write_field_output(s_, o_.out_dir, row.t_s);
+        if (x >= s_.next_field_x_m || at_end) {
+          if (s_.config.output.fields) output::write_field_output(s_, o_.out_dir, row.t_s);
           s_.next_field_x_m = x0 + static_cast<double>(++field_count) * rc.field_interval_m;
           flush("interrupted", "");
         }

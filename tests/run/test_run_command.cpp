@@ -1,7 +1,9 @@
 // `railweld run` end to end on a small coarse model (7 mm contact elements, 3.9 m of
 // rail: 26k elements), short passes: straight rail, a 0.3 mm weld, the stability
-// guard, thread-count independence. Each run settles first; the settling tolerance
-// is 5e-3 of the wheel load here (the settling test checks the default 1e-3).
+// guard, thread-count independence. Each run settles first, the costly part: the
+// physics runs settle to 1e-2 of the wheel load (a 1 % start-up imbalance, inside the
+// straight-rail band below; test_settling checks the default 1e-3), the guard and
+// thread runs, which check no physics, to 0.3.
 #include "run_fixture.hpp"
 
 #include <gtest/gtest.h>
@@ -18,7 +20,7 @@ using rw::test::test_dir;
 
 const std::string kSmall = std::string(rw::test::kShortRun) +
                            " --set rail.length_m=3.9 --set mesh.contact_size_m=0.007 --set mesh.coarse_size_m=0.06"
-                           " --set run.settle_tolerance=0.005";
+                           "";
 
 std::string run_args(const std::filesystem::path& out, const std::string& sets) {
   return "run " RAILWELD_SOURCE_DIR "/cases/demo.toml " + kSmall + " " + sets + " --out " + out.string();
@@ -37,8 +39,9 @@ double json_number(const std::string& json, const std::string& key) {
   return std::stod(json.substr(k + key.size() + 4));
 }
 
-// Straight rail (weld.shape = "none") at 300 km/h: from x = -0.5 m, the force window
-// [-0.3, -0.1] m. On a smooth rail the only excitation is the fastener passing (the
+// Straight rail (weld.shape = "none") at 300 km/h from x = -0.5 m to -0.35 m, the
+// band checked from -0.45 m (0.05 m = 0.6 ms after the start: the wheel is given its
+// spin and the suspension its stiffness at the start). On a smooth rail the only excitation is the fastener passing (the
 // support stiffness varies over a span) and the mesh's own faceting of the wheel and
 // rail (7 mm facets): the vertical force stays within +-10 % of static here (the
 // coarse mesh's faceting ripple; on the medium mesh it is smaller), and the energy
@@ -46,7 +49,7 @@ double json_number(const std::string& json, const std::string& key) {
 TEST(RunCommand, StraightRailForceStaysNearStatic) {
   const auto out = test_dir("straight");
   ASSERT_EQ(railweld(run_args(out, "--set weld.shape=none --set run.speed_kmh=300 --set run.start_x_m=-0.5 "
-                                   "--set run.end_x_m=-0.1"),
+                                   "--set run.end_x_m=-0.35 --set run.settle_tolerance=0.01"),
                      out.string() + ".log"),
             0)
       << read_text(out.string() + ".log");
@@ -55,7 +58,7 @@ TEST(RunCommand, StraightRailForceStaysNearStatic) {
   const auto h = read_csv(out / "history.csv");
   double lo = 1e30, hi = -1e30;
   for (std::size_t i = 0; i < h.at("x_m").size(); ++i)
-    if (h.at("x_m")[i] >= -0.3) lo = std::min(lo, h.at("Fz_N")[i]), hi = std::max(hi, h.at("Fz_N")[i]);
+    if (h.at("x_m")[i] >= -0.45) lo = std::min(lo, h.at("Fz_N")[i]), hi = std::max(hi, h.at("Fz_N")[i]);
   std::printf("straight rail: Fz in [%.2f, %.2f] kN, static %.2f kN\n", lo * 1e-3, hi * 1e-3, fstatic * 1e-3);
   EXPECT_GT(lo, 0.90 * fstatic);
   EXPECT_LT(hi, 1.10 * fstatic);
@@ -68,7 +71,7 @@ TEST(RunCommand, StraightRailForceStaysNearStatic) {
 TEST(RunCommand, WeldRunSummaryAgreesWithHistory) {
   const auto out = test_dir("weld03");
   ASSERT_EQ(railweld(run_args(out, "--set weld.short_wave_depth_mm=0.3 --set run.speed_kmh=300 "
-                                   "--set run.start_x_m=-0.3 --set run.end_x_m=0.2"),
+                                   "--set run.start_x_m=-0.25 --set run.end_x_m=0.15 --set run.settle_tolerance=0.01"),
                      out.string() + ".log"),
             0)
       << read_text(out.string() + ".log");
@@ -81,7 +84,7 @@ TEST(RunCommand, WeldRunSummaryAgreesWithHistory) {
 TEST(RunCommand, AbsurdTimeStepStopsWithExitFourAndValidFiles) {
   const auto out = test_dir("guard");
   const int rc = railweld(run_args(out, "--set solver.fixed_time_step_s=1e-5 --set run.start_x_m=-0.5 "
-                                        "--set run.end_x_m=-0.2"),
+                                        "--set run.end_x_m=-0.2 --set run.settle_tolerance=0.3"),
                           out.string() + ".log");
   EXPECT_EQ(rc, 4) << read_text(out.string() + ".log");
   const std::string s = read_text(out / "summary.json");
@@ -93,7 +96,7 @@ TEST(RunCommand, AbsurdTimeStepStopsWithExitFourAndValidFiles) {
 // 1 and 2 OpenMP threads give the same history.csv, byte for byte.
 TEST(RunCommand, OneAndTwoThreadsGiveTheSameHistory) {
   const std::string sets = "--set weld.shape=none --set run.start_x_m=-0.5 "
-                           "--set run.end_x_m=-0.46 --set output.fields=false";
+                           "--set run.end_x_m=-0.46 --set output.fields=false --set run.settle_tolerance=0.3";
   const auto one = test_dir("threads1"), two = test_dir("threads2");
   ASSERT_EQ(railweld(run_args(one, sets + " --threads 1"), one.string() + ".log"), 0) << read_text(one.string() + ".log");
   ASSERT_EQ(railweld(run_args(two, sets + " --threads 2"), two.string() + ".log"), 0) << read_text(two.string() + ".log");

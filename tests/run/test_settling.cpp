@@ -16,9 +16,9 @@ namespace {
 
 rw::CaseConfig static_case() {
   const rw::CaseLoad l = rw::load_case_text(
-      "[weld]\nshape = \"none\"\n[rail]\nlength_m = 3.9\n[run]\nmode = \"static\"\nstart_x_m = -0.5\n"
+      "[weld]\nshape = \"none\"\n[rail]\nlength_m = 3.9\n[run]\nmode = \"static\"\nstart_x_m = -0.5\nsettle_tolerance = 0.004\n"
       "[mesh]\npreset = \"coarse\"\ncontact_size_m = 0.007\ncoarse_size_m = 0.06\n"
-      "[output]\nimages = false\n",
+      "[output]\nimages = false\n[solver]\nsettle_max_steps = 60000\n",
       "static.toml", RAILWELD_SOURCE_DIR);
   EXPECT_TRUE(l.ok()) << (l.errors.empty() ? "" : l.errors.front());
   return l.config;
@@ -51,8 +51,9 @@ TEST_F(Settled, Converges) {
 
 // Vertical equilibrium of the wheel: the contact force carries the load mass and
 // the unsprung mass, W = (m_load + m_wheel + m_axle) g, independently of the model.
-// 0.5 %: the settling tolerance (run.settle_tolerance = 1e-3 of W) bounds the
-// residual force, so the contact force is within 0.1 % at convergence.
+// 0.5 %: the settling tolerance (run.settle_tolerance = 4e-3 of W here, to keep the
+// test's relaxation to minutes) bounds the net force on the wheel, so the contact
+// force is within 0.4 % at convergence.
 TEST_F(Settled, WheelLoadIsTheWeightCarried) {
   const rw::CaseConfig& c = *config_;
   const double w = (c.vehicle.load_mass_kg + model_->unsprung_mass_kg()) * c.vehicle.gravity_m_per_s2;

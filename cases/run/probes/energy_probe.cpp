@@ -11,7 +11,8 @@ void probe_energy(RunState& s, HistoryRow& row) {
   row.bulk_viscosity = e.bulk_viscosity, row.spring = e.spring, row.damping = e.damping;
   row.contact = e.contributor_stored, row.friction = e.contributor_dissipated;
   row.external_work = e.external_work;
-  row.balance = e.reference > 0 ? (e.residual - s.residual0_J) / e.reference : 0.0;
+  // The baseline is the ledger after the first rolling step (rolling_step sets it).
+  row.balance = s.step > 0 && e.reference > 0 ? (e.residual - s.residual0_J) / e.reference : 0.0;
   s.max_balance = std::max(s.max_balance, std::abs(row.balance));
 }
 
