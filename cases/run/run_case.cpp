@@ -128,11 +128,11 @@ class Runner {
       const bool at_end = x >= rc.end_x_m;
       if (x >= s_.next_history_x_m || at_end) {
         const HistoryRow row = sample(s_.model.domain->time() - s_.t0_s);
+        if (!std::isfinite(row.fz_N + row.fx_N + row.fy_N + row.kinetic + row.balance + row.vm_max_Pa))
+          return fail(fmt("non-finite contact force, energy or stress at x = %+.4f m (the row is not written); likely "
+                          "cause: unstable contact (penalty too stiff for the time step)", x));
         s_.history.push_back(row);
         s_.next_history_x_m = x0 + static_cast<double>(++history_count) * rc.history_interval_m;
-        if (!std::isfinite(row.fz_N) || !std::isfinite(row.fx_N))
-          return fail(fmt("non-finite contact force at x = %+.4f m; likely cause: unstable contact (penalty too stiff "
-                          "for the time step)", x));
         if (s_.step > 0 && std::abs(row.balance) > rc.max_energy_error)
           return fail(fmt("energy residual %.3g of the reference at x = %+.4f m exceeds run.max_energy_error = %.3g; "
                           "likely cause: time step near or above the critical step, hourglass modes or a penalty "
