@@ -151,16 +151,17 @@ const BadInput kBadInputs[] = {
 INSTANTIATE_TEST_SUITE_P(Cli, BadInputTest, testing::ValuesIn(kBadInputs),
                          [](const testing::TestParamInfo<BadInput>& i) { return std::string(i.param.name); });
 
-TEST(Cli, ValidCaseIsCheckedThenRunSaysNotBuiltWithExitThree) {
+// `run` and `mesh` are built: a valid case meshes (the run itself is tested in tests/run).
+TEST(Cli, ValidCaseMeshes) {
   const fs::path scratch = fs::temp_directory_path() / "railweld_cli_valid";
+  fs::remove_all(scratch);
   fs::create_directories(scratch);
   const fs::path out = scratch / "out";
-  const Outcome r = run_railweld({"run", kBad + "valid_demo_like.toml", "--out", out.string(), "--threads", "2"}, scratch);
-  EXPECT_EQ(r.exit_code, 3);
-  ASSERT_FALSE(r.stderr_lines.empty());
-  EXPECT_NE(r.stderr_lines[0].find("valid case"), std::string::npos) << r.stderr_lines[0];
-  EXPECT_NE(r.stderr_lines.back().find("not built yet"), std::string::npos);
-  EXPECT_FALSE(fs::exists(out));
+  const Outcome r = run_railweld({"mesh", kBad + "valid_demo_like.toml", "--out", out.string(), "--quiet"}, scratch);
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_TRUE(fs::exists(out / "mesh.vtu"));
+  EXPECT_TRUE(fs::exists(out / "mesh.json"));
+  EXPECT_TRUE(fs::exists(out / "case.toml"));
   fs::remove_all(scratch);
 }
 
