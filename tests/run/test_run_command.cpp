@@ -3,7 +3,9 @@
 // guard, thread-count independence. Each run settles first, the costly part: the
 // physics runs settle to 1e-2 of the wheel load (a 1 % start-up imbalance, inside the
 // straight-rail band below; test_settling checks the default 1e-3), the guard and
-// thread runs, which check no physics, to 0.3.
+// thread runs, which check no physics, to 0.3. Cost (justified: end-to-end runs are
+// the point of these tests): the two physics runs take 10-20 thousand steps each
+// (settling + 0.15 / 0.4 m of rolling), a few minutes each on two idle cores.
 #include "run_fixture.hpp"
 
 #include <gtest/gtest.h>

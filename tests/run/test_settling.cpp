@@ -1,6 +1,10 @@
 // Static settling of the coarse demo track (run.mode = "static", no weld, wheel at
 // rest at x = -0.5 m): the wheel load against the weight carried, and the rail
 // deflection under the wheel against a beam on discrete elastic supports.
+// Cost (justified: the only test of the static state): the dynamic relaxation of the
+// 21k-element model takes some 10-20 thousand steps, the slowest mode being the wheel
+// bouncing on the track (~80 Hz) at the element step: about a minute on two idle
+// cores, many minutes on a loaded machine.
 #include "beam_reference.hpp"
 
 #include "cases/assembly/track_model.hpp"
