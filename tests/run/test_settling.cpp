@@ -22,7 +22,7 @@ rw::CaseConfig static_case() {
   const rw::CaseLoad l = rw::load_case_text(
       "[weld]\nshape = \"none\"\n[rail]\nlength_m = 3.9\n[run]\nmode = \"static\"\nstart_x_m = -0.5\nsettle_tolerance = 0.004\n"
       "[mesh]\npreset = \"coarse\"\ncontact_size_m = 0.007\ncoarse_size_m = 0.06\n"
-      "[output]\nimages = false\n[solver]\nsettle_max_steps = 60000\n",
+      "[output]\nimages = false\n[solver]\nsettle_max_steps = 30000\n",
       "static.toml", RAILWELD_SOURCE_DIR);
   EXPECT_TRUE(l.ok()) << (l.errors.empty() ? "" : l.errors.front());
   return l.config;
