@@ -1,6 +1,7 @@
 // railweld: the command line. Dispatches to one subcommand per job.
-// Exit codes: 0 done, 2 bad usage or invalid input (nothing written),
-// 3 the command's work is not built yet (after its input was validated).
+// Exit codes: 0 done, 1 a sweep with failed runs, 2 bad usage or invalid input
+// (nothing written), 4 a run stopped by a stability guard (partial results valid,
+// summary "failed").
 #include "cases/cli/options.hpp"
 #include "cases/config/case_loader.hpp"
 #include "cases/config/case_writer.hpp"
@@ -8,6 +9,8 @@
 #include "cases/config/schema.hpp"
 #include "cases/config/suggest.hpp"
 #include "cases/config/sweep.hpp"
+#include "cases/run/mesh_command.hpp"
+#include "cases/run/run_case.hpp"
 #include "cases/pictures/render_command.hpp"
 #include "cases/sweep/sweep_command.hpp"
 #include "kernels/build_info.hpp"
@@ -28,7 +31,6 @@ using rw::cli::CommandSpec;
 
 constexpr int kExitOk = 0;
 constexpr int kExitUsage = 2;
-constexpr int kExitNotYet = 3;
 
 void print_help() {
   std::string s = "railweld " RAILWELD_VERSION
@@ -37,11 +39,12 @@ void print_help() {
   for (const CommandSpec& c : rw::cli::commands()) {
     std::string left = c.name;
     left.resize(10, ' ');
-    s += "  " + left + c.summary + (c.built ? "" : "  [not yet]") + "\n";
+    s += "  " + left + c.summary + "\n";
   }
   s += "\noptions:\n  -h, --help  this text (also: railweld <command> --help)\n\n"
        "Units are SI (m, kg, s, N, Pa) unless a key's name says otherwise (speed_kmh, depth_mm).\n"
-       "Exit codes: 0 done, 2 bad usage or invalid input (nothing written), 3 not built yet.";
+       "Exit codes: 0 done, 1 a sweep had failed runs, 2 bad usage or invalid input (nothing written),\n"
+       "4 run stopped by a stability guard (partial results kept, summary status \"failed\").";
   std::puts(s.c_str());
 }
 
@@ -60,12 +63,6 @@ int fail(const std::vector<std::string>& errors, const std::string& what) {
   std::fprintf(stderr, "railweld: %zu error%s in %s; nothing was written\n", errors.size(),
                errors.size() == 1 ? "" : "s", what.c_str());
   return kExitUsage;
-}
-
-int not_built_yet(const CommandSpec& spec, const std::string& what) {
-  std::fprintf(stderr, "railweld %s: %s\nrailweld %s: not built yet in this build; nothing was written\n",
-               spec.name.c_str(), what.c_str(), spec.name.c_str());
-  return kExitNotYet;
 }
 
 // The results folder: --out, or out/<stem of the input>. It must not be a file.
@@ -114,8 +111,8 @@ int run_case_command(const CommandSpec& spec, const CommandLine& cl) {
   }
   fs::path out;
   if (!resolve_out_dir(spec, cl, out)) return kExitUsage;
-  return not_built_yet(spec, file + ": valid case \"" + load.config.case_info.name + "\" (hash " +
-                                 rw::case_hash(load.config) + "), results would go to " + out.string());
+  if (spec.name == "mesh") return rw::mesh_case(load.config, out, cl.force, cl.quiet);
+  return rw::run_case(load.config, {out, cl.threads.value_or(0), cl.quiet, cl.force});
 }
 
 int run_render(const CommandSpec& spec, const CommandLine& cl) {

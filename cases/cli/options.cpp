@@ -43,27 +43,27 @@ std::vector<CommandSpec> build_commands() {
                                 "): `railweld keys [PREFIX]` lists them with defaults, units and ranges; "
                                 "cases/README.md documents them.";
   return {
-      {"info", "info", "version, build, SIMD flags, OpenMP threads, library versions", "", 0, 0, 0, true},
+      {"info", "info", "version, build, SIMD flags, OpenMP threads, library versions", "", 0, 0, 0},
       {"keys", "keys [PREFIX] [--markdown]", "list every case key: default, unit, allowed values, meaning",
-       "PREFIX limits the listing to keys that start with it (e.g. `railweld keys weld.`).", kMarkdown, 0, 1, true},
+       "PREFIX limits the listing to keys that start with it (e.g. `railweld keys weld.`).", kMarkdown, 0, 1},
       {"check", "check CASE.toml [--set KEY=VALUE]... [--json]",
        "validate a case and print it resolved (every key) with its hash",
        "Loads CASE.toml and the overrides, reports every error (exit 2), else prints the resolved case (TOML, "
        "or JSON with --json) and its hash.\n" + keys_hint,
-       kSet | kJson, 1, 1, true},
+       kSet | kJson, 1, 1},
       {"mesh", "mesh CASE.toml [--out DIR] [--set KEY=VALUE]...",
        "write the case's mesh (mesh.vtu, mesh.json)", "Validates the case, then meshes it.\n" + keys_hint,
-       kOut | kSet | kQuiet | kForce, 1, 1, false},
+       kOut | kSet | kQuiet | kForce, 1, 1},
       {"run", "run CASE.toml [--out DIR] [--set KEY=VALUE]... [--threads N] [--quiet] [--force|--resume]",
        "simulate the wheel passing the weld",
        "Validates the case (every error reported, exit 2, nothing written), then settles the wheel, rolls it "
        "over the weld and writes history.csv, summary.json, fields and pictures into DIR.\n" + keys_hint,
-       kOut | kSet | kThreads | kQuiet | kForce | kResume, 1, 1, false},
+       kOut | kSet | kThreads | kQuiet | kForce | kResume, 1, 1},
       {"render", "render RUN_DIR [--out DIR] [--view NAME] [--field NAME] [--at x=X] [--quiet]",
        "re-render pictures from a run's saved fields",
        "RUN_DIR is the --out folder of a run; the pictures go to RUN_DIR/images (or --out DIR), existing ones "
        "are overwritten. See cases/pictures/README.md.",
-       kOut | kQuiet | kView | kField | kAt, 1, 1, true},
+       kOut | kQuiet | kView | kField | kAt, 1, 1},
       {"sweep", "sweep SWEEP.toml [--out DIR] [--jobs N] [--threads-per-run N] [--quiet]",
        "speed x weld-depth study with fitted law and grinding recommendation",
        "Validates the sweep file and every run it expands to (exit 2 on any error), then runs them as `railweld "
@@ -71,7 +71,7 @@ std::vector<CommandSpec> build_commands() {
        "holds a complete result of the same case is skipped, any other is redone from scratch. Then writes "
        "DIR/sweep.csv, fit.json, images/, report.md and report.html. Exit code 1 when a run failed. The sweep "
        "file format is in cases/README.md; cases/sweep/README.md describes the outputs.",
-       kOut | kJobs | kThreadsPerRun | kQuiet, 1, 1, true},
+       kOut | kJobs | kThreadsPerRun | kQuiet, 1, 1},
   };
 }
 
@@ -185,7 +185,6 @@ std::string command_help(const CommandSpec& spec) {
     s += "  " + left + std::string(left.size() < 20 ? 20 - left.size() : 1, ' ') + o.help + "\n";
   }
   s += "  -h, --help          this text\n";
-  if (!spec.built) s += "\n(not built yet: this build validates the input, then exits with code 3)\n";
   return s;
 }
 

@@ -39,7 +39,6 @@ struct CommandSpec {
   unsigned options = 0;    // Option bits
   int min_positional = 0;
   int max_positional = 0;
-  bool built = true;       // false: validates its input, then exits 3
 };
 
 struct CommandLine {
