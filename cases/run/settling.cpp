@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace rw {
@@ -125,7 +126,8 @@ SettleResult settle(TrackModel& tm, const CaseConfig& c, const std::function<voi
     for (std::size_t e = 0; e < b.count; ++e) dt_elem = std::min(dt_elem, stableDtOfElem(d.nodes, b, e));
   r.physical_dt_s = d.time_step.safety * dt_elem;
   // Dynamic-relaxation masses (the static state does not depend on them), bulk viscosity off.
-  for (HexBlock& b : d.blocks) b.bulk_viscosity = {0.0, 0.0};
+  std::vector<BulkViscosity> bulk;  // restored on return: the rolling run needs it
+  for (HexBlock& b : d.blocks) bulk.push_back(std::exchange(b.bulk_viscosity, BulkViscosity{0.0, 0.0}));
   std::vector<double> sc = relaxation_mass_scale(d, dt_elem);
   d.setMassScale(sc);
   tm.contact->scanPenetration(d.nodes);
@@ -210,6 +212,7 @@ SettleResult settle(TrackModel& tm, const CaseConfig& c, const std::function<voi
   }
   r.dt_s = d.lastDt();
   d.mass_damping = 0.0;
+  for (std::size_t b = 0; b < d.blocks.size(); ++b) d.blocks[b].bulk_viscosity = bulk[b];
   if (r.failure.ok()) {
     d.setMassScale(std::vector<double>(nn, 1.0));
     tm.contact->scanPenetration(d.nodes);

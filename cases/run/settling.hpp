@@ -8,7 +8,8 @@
 // kSettleCheckSteps steps. Converged when the residual force, max(|f| over free DOFs
 // (L2), |net force on the wheel|), is below run.settle_tolerance x the static wheel
 // load and the kinetic energy below run.settle_tolerance x the work done by the loads.
-// On return the masses are physical again, damping is off and the contact's critical
+// Bulk viscosity is off while settling and restored on return. On return the masses
+// are physical again, damping is off and the contact's critical
 // step is rescanned; the state is the settled one (velocities as they were).
 #pragma once
 
