@@ -1,6 +1,7 @@
 # rw_cases: everything that turns a case into results. config/: the case
 # schema, its TOML loader, the resolved-case writers, the sweep file (toml++);
-# assembly/: case -> mesh parameters -> Domain + contact.
+# assembly/: case -> mesh parameters -> Domain + contact; contact_report/: the static
+# contact patch against Hertz.
 add_library(rw_cases
   assembly/hex_faces.cpp
   assembly/track_model.cpp
@@ -17,6 +18,9 @@ add_library(rw_cases
   config/sweep.cpp
   config/text_file.cpp
   config/toml_convert.cpp
+  contact_report/contact_patch.cpp
+  contact_report/contact_report.cpp
+  contact_report/hertz_reference.cpp
   run/settling.cpp
 )
 target_include_directories(rw_cases PUBLIC ${PROJECT_SOURCE_DIR})
