@@ -107,8 +107,7 @@ SettleResult settle(TrackModel& tm, const CaseConfig& c, const std::function<voi
                                           {d.nodes.y.begin(), d.nodes.y.begin() + nn},
                                           {d.nodes.z.begin(), d.nodes.z.begin() + nn}};
   std::vector<double> f0(3 * nn, 0.0);
-  double hub_f0 = 0.0, hub_u0 = 0.0;
-  std::vector<double> f0u(3 * nn, 0.0);
+  double hub_f0 = 0.0;
   double alpha = 0.0;
   const double* x[3] = {d.nodes.x.data(), d.nodes.y.data(), d.nodes.z.data()};
   const double* v[3] = {d.nodes.vx.data(), d.nodes.vy.data(), d.nodes.vz.data()};
@@ -134,19 +133,14 @@ SettleResult settle(TrackModel& tm, const CaseConfig& c, const std::function<voi
       for (int a = 0; a < 3; ++a) {
         if (!free[3 * i + a]) continue;
         const double u = x[a][i] - dt * v[a][i] - x_start[a][i];
-        const double du = u - f0u[3 * i + a];
-        num += du * (f0[3 * i + a] - f[a][i]);
-        den += mass[i] * du * du;
+        num += u * (f0[3 * i + a] - f[a][i]);
+        den += mass[i] * u * u;
         res2 += f[a][i] * f[a][i];
-        f0u[3 * i + a] = u;
-        f0[3 * i + a] = f[a][i];
       }
     const double uh = x[2][h] - dt * v[2][h] - x_start[2][h];
-    const double duh = uh - hub_u0;
-    num += duh * (hub_f0 - hub.force[2]);
-    den += hub.mass * duh * duh;
+    num += uh * (hub_f0 - hub.force[2]);
+    den += hub.mass * uh * uh;
     res2 += hub.force[2] * hub.force[2];
-    hub_u0 = uh, hub_f0 = hub.force[2];
     double wheel_net[3] = {0.0, 0.0, hub.force[2]};  // x, y of the hub are held
     for (std::int32_t n : wheel_nodes)
       for (int a = 0; a < 3; ++a) wheel_net[a] += f[a][n];
