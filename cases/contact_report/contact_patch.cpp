@@ -21,30 +21,33 @@ struct RailFrame {
   double w(double y, double z) const { return y * s + z * c; }
 };
 
-struct PatchNode {
-  double x, v, w, p;
+struct CrownNode {
+  double x, v, w;
 };
 
-struct EllipseFit {
-  double xc, vc, a, b, p0, rms;
-  int n;
-};
+}  // namespace
 
-// p^2 = c0 + c1 X + c2 V + c3 X^2 + c4 V^2 in coordinates centred on (x0, v0) and scaled
-// to millimetres (conditioning); Hertz's ellipse completes the squares.
-EllipseFit fit_ellipse(const std::vector<PatchNode>& nodes, double floor, double x0, double v0, double p_max) {
-  std::vector<const PatchNode*> used;
-  for (const PatchNode& n : nodes)
-    if (n.p >= floor) used.push_back(&n);
+// p^2 = c0 + c1 X + c2 V + c3 X^2 + c4 V^2 in coordinates centred on the samples'
+// pressure-weighted centre (x0, v0) and scaled to millimetres (conditioning); Hertz's
+// ellipse completes the squares.
+HertzEllipseFit fit_hertz_ellipse(std::span<const PressureSample> samples, double floor) {
+  std::vector<const PressureSample*> used;
+  double sf = 0, sx = 0, sv = 0, p_max = 0;
+  for (const PressureSample& n : samples) {
+    if (!(n.p >= floor) || !(n.p > 0)) continue;
+    used.push_back(&n);
+    sf += n.p, sx += n.p * n.x, sv += n.p * n.v;
+    p_max = std::max(p_max, n.p);
+  }
   if (used.size() < 10)
-    throw std::runtime_error("contact patch: only " + std::to_string(used.size()) +
-                             " rail-top nodes carry more than " + std::to_string(kPatchFitFloor) +
-                             " x the peak pressure (expected at least 10: refine mesh.contact_size_m)");
+    throw std::runtime_error("contact patch: only " + std::to_string(used.size()) + " nodes carry more than " +
+                             std::to_string(floor * 1e-6) + " MPa (expected at least 10: refine mesh.contact_size_m)");
+  const double x0 = sx / sf, v0 = sv / sf;
   // Normal equations of the 5-parameter linear model, solved by Gaussian elimination
   // with partial pivoting (centred, millimetre coordinates keep them well conditioned).
   std::array<std::array<double, 6>, 5> m{};
   const double ps = 1.0 / p_max;
-  for (const PatchNode* n : used) {
+  for (const PressureSample* n : used) {
     const double X = (n->x - x0) * 1e3, V = (n->v - v0) * 1e3, q = n->p * ps;
     const double row[5] = {1.0, X, V, X * X, V * V};
     for (int i = 0; i < 5; ++i) {
@@ -76,24 +79,22 @@ EllipseFit fit_ellipse(const std::vector<PatchNode>& nodes, double floor, double
   const double Xc = -c[1] / (2 * c[3]), Vc = -c[2] / (2 * c[4]);
   const double p0sq = c[0] - c[3] * Xc * Xc - c[4] * Vc * Vc;
   if (!(p0sq > 0)) throw std::runtime_error("contact patch: the pressure fit has no positive peak");
-  EllipseFit f;
+  HertzEllipseFit f;
   f.xc = x0 + Xc * 1e-3;
   f.vc = v0 + Vc * 1e-3;
   f.a = std::sqrt(p0sq / -c[3]) * 1e-3;
   f.b = std::sqrt(p0sq / -c[4]) * 1e-3;
   f.p0 = std::sqrt(p0sq) * p_max;
   double sq = 0;
-  for (const PatchNode* n : used) {
+  for (const PressureSample* n : used) {
     const double r = 1 - std::pow((n->x - f.xc) / f.a, 2) - std::pow((n->v - f.vc) / f.b, 2);
     const double e = f.p0 * std::sqrt(std::max(r, 0.0)) - n->p;
     sq += e * e;
   }
   f.rms = std::sqrt(sq / static_cast<double>(used.size())) / p_max;
-  f.n = static_cast<int>(used.size());
+  f.samples = static_cast<int>(used.size());
   return f;
 }
-
-}  // namespace
 
 ContactPatch measure_contact_patch(const TrackModel& tm) {
   const Domain& d = *tm.domain;
@@ -111,21 +112,18 @@ ContactPatch measure_contact_patch(const TrackModel& tm) {
   std::vector<double> p(nd.count, 0.0);
   contact.nodalPressure(p);
   const SurfaceTopology& top = contact.surface(1);
-  std::vector<PatchNode> nodes;
-  double sf = 0, sx = 0, sv = 0;
+  std::vector<PressureSample> nodes;
   for (std::int32_t n : top.nodes) {
     if (!(p[n] > 0)) continue;
-    const PatchNode q{nd.x0[n], fr.v(nd.y0[n], nd.z0[n]), fr.w(nd.y0[n], nd.z0[n]), p[n]};
-    nodes.push_back(q);
-    r.p_max = std::max(r.p_max, q.p);
-    sf += q.p, sx += q.p * q.x, sv += q.p * q.v;
+    nodes.push_back({nd.x0[n], fr.v(nd.y0[n], nd.z0[n]), p[n]});
+    r.p_max = std::max(r.p_max, p[n]);
   }
   r.nodes_in_contact = static_cast<std::int32_t>(nodes.size());
   if (nodes.empty()) throw std::runtime_error("contact patch: no rail-top node is in contact");
 
-  const EllipseFit f = fit_ellipse(nodes, kPatchFitFloor * r.p_max, sx / sf, sv / sf, r.p_max);
+  const HertzEllipseFit f = fit_hertz_ellipse(nodes, kPatchFitFloor * r.p_max);
   r.centre_x = f.xc, r.centre_v = f.vc, r.a = f.a, r.b = f.b, r.p0_fit = f.p0, r.fit_rms = f.rms;
-  r.nodes_fitted = f.n;
+  r.nodes_fitted = f.samples;
   const auto inside = [&](double x, double v) {
     return std::pow((x - f.xc) / f.a, 2) + std::pow((v - f.vc) / f.b, 2) <= 1.0;
   };
@@ -145,10 +143,10 @@ ContactPatch measure_contact_patch(const TrackModel& tm) {
   r.spacing_v = nv ? lv / nv : 0.0;
 
   // Crown height under the patch: the rail-top nodes in and around it.
-  std::vector<PatchNode> crown;
+  std::vector<CrownNode> crown;
   for (std::int32_t n : top.nodes) {
     const double x = nd.x0[n], v = fr.v(nd.y0[n], nd.z0[n]);
-    if (std::abs(x - f.xc) <= 2 * f.a && std::abs(v - f.vc) <= 2 * f.b) crown.push_back({x, v, fr.w(nd.y0[n], nd.z0[n]), 0});
+    if (std::abs(x - f.xc) <= 2 * f.a && std::abs(v - f.vc) <= 2 * f.b) crown.push_back({x, v, fr.w(nd.y0[n], nd.z0[n])});
   }
   for (std::size_t b = 0; b < tm.mesh.blocks.size(); ++b) {
     const mesh::Index mat = tm.mesh.blocks[b].material;
@@ -168,7 +166,7 @@ ContactPatch measure_contact_patch(const TrackModel& tm) {
       r.plastic_strain_max = std::max(r.plastic_strain_max, static_cast<double>(blk.eps_p[e]));
       if (vm <= r.vm_max) continue;
       double best = std::numeric_limits<double>::infinity(), w_top = 0;
-      for (const PatchNode& c : crown) {
+      for (const CrownNode& c : crown) {
         const double dd = std::hypot(c.x - cx, c.v - cv);
         if (dd < best) best = dd, w_top = c.w;
       }

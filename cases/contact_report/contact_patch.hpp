@@ -18,6 +18,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 
 namespace rw {
 
@@ -44,6 +45,19 @@ struct ContactPatch {
   double plastic_strain_max = 0.0;       // largest equivalent plastic strain under the patch
   double max_penetration = 0.0;          // deepest penalty penetration [m]
 };
+
+struct PressureSample {
+  double x, v;  // position [m]
+  double p;     // pressure [Pa]
+};
+struct HertzEllipseFit {
+  double xc, vc, a, b, p0;  // centre, semi-axes [m], peak [Pa]
+  double rms;               // rms of (p_fit - p) over the fitted samples / the largest p
+  int samples;              // samples fitted
+};
+// The fit on samples with p >= floor [Pa] (exact for Hertz pressures: p^2 is quadratic).
+// Throws std::runtime_error for fewer than 10 such samples or a fit that is no ellipse.
+HertzEllipseFit fit_hertz_ellipse(std::span<const PressureSample> samples, double floor);
 
 // Throws std::runtime_error when the patch is not resolved: fewer than 10 fitted nodes,
 // or a fit that is not an ellipse (a non-negative x^2 or v^2 coefficient).

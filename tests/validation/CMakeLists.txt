@@ -2,6 +2,7 @@
 # nobody here wrote (cases/validation/). Label "validation": each test assembles and
 # settles a full track model: skipped unless RAILWELD_VALIDATION=1 (tens of minutes).
 add_executable(test_validation
+  test_contact_report.cpp
   test_hertz_track.cpp
 )
 target_link_libraries(test_validation PRIVATE railweld_flags rw_cases GTest::gtest_main)
