@@ -6,7 +6,10 @@
 // The patch measure is cases/contact_report/contact_patch.hpp (fitted Hertz ellipse).
 //
 // It runs only with RAILWELD_VALIDATION=1 (skipped otherwise): the static settling takes
-// about 2e4 explicit steps at the 1 mm elements' step, tens of minutes on 2 cores.
+// more than 1e4 explicit steps at the 1 mm elements' step, tens of minutes on 2 cores.
+// On this branch it has not converged: the dynamic relaxation creeps (the Rayleigh
+// estimate of omega stays several times the wheel's bounce frequency, so it is
+// overdamped) and, on the 2.5 mm mesh, a wheel web-rim mode grows after ~1.1e4 steps.
 // DISABLED_ConvergenceTable: the same figures at several contact sizes with wall times;
 // run with --gtest_also_run_disabled_tests --gtest_filter='*Convergence*'.
 #include "cases/config/case_loader.hpp"
@@ -102,8 +105,8 @@ void print_row(const char* label, const StaticRun& r) {
 // (kernels/contact/README.md: -3..-6 % at f = 3).
 TEST(HertzTrack, ShippedCaseMatchesHertz) {
   if (!std::getenv("RAILWELD_VALIDATION"))
-    GTEST_SKIP() << "set RAILWELD_VALIDATION=1: settling the 99k-element model takes ~2e4 explicit steps "
-                    "(tens of minutes on 2 cores), beyond the suite's budget";
+    GTEST_SKIP() << "set RAILWELD_VALIDATION=1: settling the 99k-element model takes more than 1e4 explicit "
+                    "steps (tens of minutes on 2 cores), beyond the suite's budget";
   const StaticRun r = run_static({});
   ASSERT_TRUE(r.settle.converged) << "settling: " << r.settle.steps << " steps, residual " << r.settle.residual_ratio;
   print_row("hertz.toml", r);
