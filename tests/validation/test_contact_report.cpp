@@ -61,5 +61,17 @@ TEST(ContactReport, HertzCaseRadiiAreThePublishedOnes) {
   EXPECT_GT(h.contact.semi_axis_x, h.contact.semi_axis_y);  // the wheel's 0.43 m along x is flatter than R300 across
 }
 
+// The summary members: the keys in order, an infinite radius (the cone) as null.
+TEST(ContactReport, JsonMembers) {
+  ContactReport r;
+  r.contact = {71.5, 6.3, 4.9, 1080, 670, 2.5, std::numeric_limits<double>::infinity(), 300};
+  r.hertz = {71.5, 6.2, 4.88, 1115, 690, 2.63, std::numeric_limits<double>::infinity(), 300};
+  EXPECT_EQ(contact_report_json(r, 2),
+            "  \"contact\": {\"force_kN\": 71.5, \"a_mm\": 6.3, \"b_mm\": 4.9, \"p0_MPa\": 1080, \"vm_max_MPa\": 670, "
+            "\"vm_depth_mm\": 2.5, \"wheel_transverse_radius_mm\": null, \"rail_crown_radius_mm\": 300},\n"
+            "  \"hertz\": {\"force_kN\": 71.5, \"a_mm\": 6.2, \"b_mm\": 4.88, \"p0_MPa\": 1115, \"vm_max_MPa\": 690, "
+            "\"vm_depth_mm\": 2.63, \"wheel_transverse_radius_mm\": null, \"rail_crown_radius_mm\": 300}");
+}
+
 }  // namespace
 }  // namespace rw
