@@ -3,9 +3,9 @@
 // (the spring's preload; TrackModel is built that way), the hub held in x and spin,
 // masses scaled so that the step is solver.settle_time_step_ratio times the physical
 // one, and mass-proportional damping alpha = 2 omega, omega the Rayleigh quotient of
-// the displacement since the start (u.(f_0 - f) / u.M u: it tends to the lowest mode
-// the load excites, the wheel bouncing on the track), re-estimated every
-// kSettleCheckSteps steps. Converged when the residual force, max(|f| over free DOFs
+// the displacement increment between two checks (du.(f_prev - f) / du.M du: it tends
+// to the lowest mode the load excites, the wheel bouncing on the track), re-estimated
+// every kSettleCheckSteps steps. Converged when the residual force, max(|f| over free DOFs
 // (L2), |net force on the wheel|), is below run.settle_tolerance x the static wheel
 // load and the kinetic energy below run.settle_tolerance x the work done by the loads.
 // Bulk viscosity is off while settling and restored on return. On return the masses
