@@ -58,6 +58,8 @@ mesh::TrackModelParams track_model_params(const CaseConfig& c) {
   p.run.end_x_m = c.run.mode == RunMode::kStatic ? c.run.start_x_m + kStaticPathM : c.run.end_x_m;
 
   p.mesh = mesh::mesh_preset(mesh_preset_name(c.mesh.preset));
+  // The path size follows the contact size at the preset's ratio (1.25: mesh/params.cpp).
+  p.mesh.path_size_m *= c.mesh.contact_size_m / p.mesh.contact_size_m;
   p.mesh.contact_size_m = c.mesh.contact_size_m;
   p.mesh.coarse_size_m = c.mesh.coarse_size_m;
   p.mesh.grading_ratio = c.mesh.grading_ratio;

@@ -9,6 +9,7 @@
 #include "cases/config/toml_convert.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <map>
 #include <set>
 #include <utility>
@@ -18,6 +19,26 @@ namespace rw {
 namespace fs = std::filesystem;
 
 namespace {
+
+// Well-formed UTF-8 (RFC 3629: no overlong forms, no surrogates, at most U+10FFFF).
+bool is_valid_utf8(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    const int n = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xE ? 2 : (c >> 3) == 0x1E ? 3 : -1;
+    if (n < 0 || (n > 0 && i + static_cast<std::size_t>(n) >= s.size())) return false;
+    std::uint32_t cp = n == 0 ? c : c & (0x3F >> n);
+    for (int k = 1; k <= n; ++k) {
+      const auto d = static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]);
+      if ((d >> 6) != 0x2) return false;
+      cp = (cp << 6) | (d & 0x3F);
+    }
+    constexpr std::uint32_t kMin[] = {0, 0x80, 0x800, 0x10000};
+    if (cp < kMin[n] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+    i += static_cast<std::size_t>(n) + 1;
+  }
+  return true;
+}
 
 // Where a value came from: the case file (source 0) at a line, or override number `source`.
 struct Origin {
@@ -71,6 +92,11 @@ class Loader {
     KeyValue value;
     const bool quoted = !ov.value.empty() && (ov.value.front() == '"' || ov.value.front() == '\'');
     if (is_text_kind(spec->kind) && !quoted) {
+      if (!is_valid_utf8(ov.value)) {  // the resolved case must load back (TOML is UTF-8)
+        error(o, spec->name, "the value is not valid UTF-8 text (expected a UTF-8 string)");
+        bad_.insert(spec->name);
+        return;
+      }
       value = ov.value;  // a bare word: --set weld.shape=csv
     } else {
       toml::table t;
