@@ -10,6 +10,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rw {
@@ -127,8 +128,12 @@ std::vector<PointMass> hub_balancing_masses(const Domain& d, const HexBlock& whe
 }  // namespace
 
 TrackModel assemble_track_model(const CaseConfig& c) {
+  return assemble_track_model(c, mesh::build_track_model_mesh(track_model_params(c)));
+}
+
+TrackModel assemble_track_model(const CaseConfig& c, mesh::TrackModelMesh mesh) {
   TrackModel tm;
-  tm.mesh = mesh::build_track_model_mesh(track_model_params(c));
+  tm.mesh = std::move(mesh);
   const mesh::TrackModelMesh& m = tm.mesh;
   tm.domain = std::make_unique<Domain>();
   Domain& d = *tm.domain;

@@ -63,6 +63,9 @@ struct TrackModel {
 
 // Throws rw::mesh::MeshError (mesh problems) or std::invalid_argument (assembly).
 TrackModel assemble_track_model(const CaseConfig& c);
+// The same from the case's mesh built beforehand (mesh::build_track_model_mesh of
+// track_model_params(c)), so the caller can check it before the Domain is allocated.
+TrackModel assemble_track_model(const CaseConfig& c, mesh::TrackModelMesh mesh);
 
 // Mesh element id of element `e` of block `b`.
 inline std::int32_t mesh_element(const TrackModel& m, std::size_t b, std::size_t e) {
