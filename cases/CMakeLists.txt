@@ -54,8 +54,9 @@ add_library(rw_run
   run/run_images.cpp
   run/rolling.cpp
   run/run_case.cpp
+  run/run_state_io.cpp
 )
 target_include_directories(rw_run PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rw_run PUBLIC rw_cases rw_output rw_pictures PRIVATE railweld_flags OpenMP::OpenMP_CXX)
+target_link_libraries(rw_run PUBLIC rw_cases rw_output rw_pictures rw_checkpoint rw_resources PRIVATE railweld_flags OpenMP::OpenMP_CXX)
 target_compile_definitions(rw_run PRIVATE RAILWELD_VERSION="${PROJECT_VERSION}")
 target_link_libraries(railweld PRIVATE rw_run)

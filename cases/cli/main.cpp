@@ -112,7 +112,7 @@ int run_case_command(const CommandSpec& spec, const CommandLine& cl) {
   fs::path out;
   if (!resolve_out_dir(spec, cl, out)) return kExitUsage;
   if (spec.name == "mesh") return rw::mesh_case(load.config, out, cl.force, cl.quiet);
-  return rw::run_case(load.config, {out, cl.threads.value_or(0), cl.quiet, cl.force});
+  return rw::run_case(load.config, {out, cl.threads.value_or(0), cl.quiet, cl.force, cl.resume});
 }
 
 int run_render(const CommandSpec& spec, const CommandLine& cl) {

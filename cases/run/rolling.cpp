@@ -6,6 +6,15 @@ namespace rw {
 
 double wheel_x(const RunState& s) { return s.model.domain->nodes.x[s.model.hub_node]; }
 
+namespace {
+
+void set_suspension(TrackModel& m) {
+  m.domain->springs.kz[m.suspension_spring] = m.suspension_stiffness;
+  m.domain->springs.cz[m.suspension_spring] = m.suspension_damping;
+}
+
+}  // namespace
+
 void start_rolling(RunState& s) {
   TrackModel& m = s.model;
   Domain& d = *m.domain;
@@ -15,8 +24,7 @@ void start_rolling(RunState& s) {
   s.spin_rad_per_s = s.speed_m_per_s / m.rolling_radius;
   const double v = s.speed_m_per_s, w = s.spin_rad_per_s;
 
-  d.springs.kz[m.suspension_spring] = m.suspension_stiffness;
-  d.springs.cz[m.suspension_spring] = m.suspension_damping;
+  set_suspension(m);
   n.z[l] = n.z0[l] + (n.z[h] - n.z0[h]);
 
   // Rigid motion of the wheel about the hub reference node: v + (0, w, 0) x r.
@@ -57,8 +65,8 @@ void start_rolling(RunState& s) {
   s.t0_s = d.time();
   s.step = 0;
   s.phase = RunPhase::kRolling;
-  s.next_history_x_m = wheel_x(s);
-  s.next_field_x_m = wheel_x(s);
+  s.x0_m = s.next_history_x_m = s.next_field_x_m = wheel_x(s);
+  s.history_count = s.field_count = 0;
   s.residual0_J = 0.0;
   s.max_balance = 0.0;
 }
@@ -71,6 +79,11 @@ StepStatus roll_step(RunState& s) {
   if (st.ok()) ++s.step;
   if (s.step == 1) s.residual0_J = d.energy().residual;
   return st;
+}
+
+void resume_rolling(RunState& s) {
+  set_suspension(s.model);
+  for (HexBlock& b : s.model.domain->blocks) b.bulk_viscosity = {0.0, 0.0};
 }
 
 }  // namespace rw

@@ -8,6 +8,10 @@
 // load mass x the hub's speed, sets solver.fixed_time_step_s, and takes the energy
 // baseline. Friction acts throughout (settling holds the hub in x and spin).
 // roll_step: one Domain step; in free drive the load mass x follows the hub's x speed.
+// resume_rolling: on a freshly assembled model whose solver state was just restored
+// from a rolling checkpoint (cases/checkpoint), sets what the snapshot does not hold:
+// the suspension coefficients and the bulk viscosity (settle turns it off, rolling
+// keeps it off).
 #pragma once
 
 #include "cases/run/run_state.hpp"
@@ -17,6 +21,7 @@ namespace rw {
 
 void start_rolling(RunState& s);
 StepStatus roll_step(RunState& s);
+void resume_rolling(RunState& s);
 
 // Hub reference node x (the wheel position of the history) [m].
 double wheel_x(const RunState& s);

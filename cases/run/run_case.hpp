@@ -31,6 +31,7 @@ struct RunOptions {
   int threads = 0;  // > 0: OpenMP threads
   bool quiet = false;
   bool force = false;  // overwrite another case's results
+  bool resume = false;  // continue from the newest valid checkpoint in out_dir/checkpoints
 };
 
 int run_case(const CaseConfig& c, const RunOptions& o);

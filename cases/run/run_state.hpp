@@ -56,9 +56,13 @@ struct RunState {
   double speed_m_per_s = 0.0;
   double spin_rad_per_s = 0.0;
 
-  // Output schedule: the next wheel x for a history row and a field output.
+  // Output schedule: rows and field outputs are due every interval of wheel travel
+  // from x0_m; the next wheel x for each and how many were due so far.
+  double x0_m = 0.0;
   double next_history_x_m = 0.0;
   double next_field_x_m = 0.0;
+  std::int64_t history_count = 0;
+  std::int64_t field_count = 0;
   std::vector<HistoryRow> history;
   std::vector<FieldRecord> fields;
 
