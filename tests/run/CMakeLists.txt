@@ -2,6 +2,7 @@
 find_package(Python3 COMPONENTS Interpreter)
 add_executable(test_run
   test_output_folder.cpp
+  test_restart.cpp
   test_run_command.cpp
   test_settling.cpp
 )
