@@ -83,7 +83,6 @@ StepStatus roll_step(RunState& s) {
 
 void resume_rolling(RunState& s) {
   set_suspension(s.model);
-  for (HexBlock& b : s.model.domain->blocks) b.bulk_viscosity = {0.0, 0.0};
 }
 
 }  // namespace rw

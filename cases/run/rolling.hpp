@@ -10,8 +10,7 @@
 // roll_step: one Domain step; in free drive the load mass x follows the hub's x speed.
 // resume_rolling: on a freshly assembled model whose solver state was just restored
 // from a rolling checkpoint (cases/checkpoint), sets what the snapshot does not hold:
-// the suspension coefficients and the bulk viscosity (settle turns it off, rolling
-// keeps it off).
+// the suspension coefficients (the bulk viscosity is the assembled one, as in rolling).
 #pragma once
 
 #include "cases/run/run_state.hpp"
