@@ -10,7 +10,7 @@
 // On this branch it has not converged: the dynamic relaxation creeps (the Rayleigh
 // estimate of omega stays several times the wheel's bounce frequency, so it is
 // overdamped) and, on the 2.5 mm mesh, a wheel web-rim mode grows after ~1.1e4 steps.
-// DISABLED_ConvergenceTable: the same figures at several contact sizes with wall times;
+// DISABLED_ConvergenceTable: the same figures at several contact sizes (wall times: measure them with bench/, not here);
 // run with --gtest_also_run_disabled_tests --gtest_filter='*Convergence*'.
 #include "cases/config/case_loader.hpp"
 #include "cases/contact_report/contact_report.hpp"
@@ -19,7 +19,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -42,11 +41,9 @@ struct StaticRun {
   SettleResult settle;
   ContactReport report;
   std::size_t elements = 0;
-  double wall_s = 0.0;
 };
 
 StaticRun run_static(const std::vector<Override>& overrides) {
-  const auto t0 = std::chrono::steady_clock::now();
   CaseLoad l = load_case(kCase, overrides);
   StaticRun r;
   if (!l.ok()) throw std::invalid_argument(l.errors.front());
@@ -55,20 +52,17 @@ StaticRun run_static(const std::vector<Override>& overrides) {
   r.elements = r.model.mesh.element_count();
   std::size_t per_part[4] = {};
   for (mesh::Index part : r.model.mesh.part) ++per_part[part];
-  std::printf("assembled: %zu elements (rail %zu, wheel %zu, slab %zu, weld %zu), %zu nodes, %.1f s\n", r.elements,
-              per_part[0], per_part[1], per_part[2], per_part[3], r.model.mesh.node_count(),
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  std::printf("assembled: %zu elements (rail %zu, wheel %zu, slab %zu, weld %zu), %zu nodes\n", r.elements,
+              per_part[0], per_part[1], per_part[2], per_part[3], r.model.mesh.node_count());
   r.settle = settle(r.model, r.config, [&](std::int64_t steps, double residual) {
     if (steps % 2000 == 0)
-      std::printf("  settling: %lld steps, residual %.3g, hub dz %.4g mm, contact Fz %.4g kN, %.1f s\n",
+      std::printf("  settling: %lld steps, residual %.3g, hub dz %.4g mm, contact Fz %.4g kN\n",
                   static_cast<long long>(steps), residual,
                   (r.model.domain->nodes.z[r.model.hub_node] - r.model.domain->nodes.z0[r.model.hub_node]) * 1e3,
-                  r.model.contact->output().normal_force[0][2] * 1e-3,
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+                  r.model.contact->output().normal_force[0][2] * 1e-3);
     std::fflush(stdout);
   });
   if (r.settle.converged) r.report = contact_report(r.model, r.config);  // throws when the patch is unresolved
-  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 
@@ -85,12 +79,12 @@ void print_row(const char* label, const StaticRun& r) {
   const HertzSubsurfaceMax hv = hertzVonMisesMax(h, r.config.materials.rail.poisson);
   const auto pct = [](double v, double ref) { return 100 * (v / ref - 1); };
   std::printf(
-      "%s h %.2f mm, %zu elements, settle %lld steps (%s), wall %.0f s | F %.2f kN (Fz %.2f, static load %.2f) | "
+      "%s h %.2f mm, %zu elements, settle %lld steps (%s) | F %.2f kN (Fz %.2f, static load %.2f) | "
       "a %.2f mm (Hertz %.2f, %+.1f%%) b %.2f (%.2f, %+.1f%%) | p_max %.0f MPa (Hertz %.0f, %+.1f%%; fit %.0f) | "
       "vm %.0f MPa at %.2f mm (Hertz %.0f at %.2f, %+.1f%%) | nodes %d, fitted %d, rms %.3f, spacing %.2f x %.2f mm, "
       "penetration %.1f um = %.1f%% of approach, eps_p %.2g\n",
       label, r.config.mesh.contact_size_m * 1e3, r.elements, static_cast<long long>(r.settle.steps),
-      r.settle.converged ? "converged" : "NOT converged", r.wall_s, p.force * 1e-3, p.vertical_force * 1e-3,
+      r.settle.converged ? "converged" : "NOT converged", p.force * 1e-3, p.vertical_force * 1e-3,
       r.model.static_load_N() * 1e-3, p.a * 1e3, h.semi_axis_x * 1e3, pct(p.a, h.semi_axis_x), p.b * 1e3,
       h.semi_axis_y * 1e3, pct(p.b, h.semi_axis_y), p.p_max * 1e-6, h.p0 * 1e-6, pct(p.p_max, h.p0), p.p0_fit * 1e-6,
       p.vm_max * 1e-6, p.vm_depth * 1e3, hv.von_mises * 1e-6, hv.depth * 1e3, pct(p.vm_max, hv.von_mises),
